@@ -1,0 +1,239 @@
+#include "bioloco/io/YamlNode.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace bioloco {
+
+struct YamlNode::Impl {
+  YAML::Node node;
+  std::string file;
+  std::string path;
+  YAML::Mark mark;  // of this node, or of its parent when the node is missing
+};
+
+namespace {
+
+std::string formatMark(const std::string& file, const YAML::Mark& m) {
+  std::ostringstream os;
+  os << file;
+  if (m.line >= 0) os << ':' << (m.line + 1) << ':' << (m.column + 1);
+  return os.str();
+}
+
+std::string formatDouble(double x) {
+  std::ostringstream os;
+  os << x;
+  return os.str();
+}
+
+std::size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j)
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+std::string suggestion(const std::string& key, const std::vector<std::string>& candidates) {
+  std::string best;
+  std::size_t bestDistance = 3;  // suggest only close matches
+  for (const auto& c : candidates) {
+    const std::size_t d = editDistance(key, c);
+    if (d < bestDistance) bestDistance = d, best = c;
+  }
+  return best.empty() ? "" : " (did you mean '" + best + "'?)";
+}
+
+std::string joinKeys(const std::vector<std::string>& keys) {
+  std::string s;
+  for (const auto& k : keys) s += (s.empty() ? "" : ", ") + k;
+  return s;
+}
+
+}  // namespace
+
+std::string Range::describe() const {
+  std::ostringstream os;
+  os << (min_exclusive ? "(" : "[") << min << ", " << max << "]";
+  return os.str();
+}
+
+YamlNode::YamlNode(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+YamlNode::YamlNode(const YamlNode& o) : impl_(std::make_unique<Impl>(*o.impl_)) {}
+YamlNode& YamlNode::operator=(const YamlNode& o) {
+  if (this != &o) impl_ = std::make_unique<Impl>(*o.impl_);
+  return *this;
+}
+YamlNode::~YamlNode() = default;
+
+YamlNode YamlNode::loadString(const std::string& text, const std::string& source) {
+  auto impl = std::make_unique<Impl>();
+  impl->file = source;
+  try {
+    impl->node = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(formatMark(source, e.mark) + ": YAML syntax error: " + e.msg);
+  }
+  impl->mark = impl->node.Mark();
+  if (impl->mark.line < 0) impl->mark = YAML::Mark();  // empty document
+  return YamlNode(std::move(impl));
+}
+
+YamlNode YamlNode::loadFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return loadString(ss.str(), path);
+}
+
+bool YamlNode::isMap() const { return impl_->node.IsMap(); }
+bool YamlNode::isSequence() const { return impl_->node.IsSequence(); }
+bool YamlNode::isScalar() const { return impl_->node.IsScalar(); }
+std::size_t YamlNode::size() const { return impl_->node.size(); }
+const std::string& YamlNode::path() const { return impl_->path; }
+const std::string& YamlNode::file() const { return impl_->file; }
+std::string YamlNode::location() const { return formatMark(impl_->file, impl_->mark); }
+
+InputError YamlNode::error(const std::string& message) const {
+  const std::string where = impl_->path.empty() ? "" : "key '" + impl_->path + "': ";
+  return InputError(location() + ": " + where + message);
+}
+
+bool YamlNode::has(const std::string& key) const {
+  return impl_->node.IsMap() && impl_->node[key].IsDefined();
+}
+
+std::vector<std::string> YamlNode::keys() const {
+  std::vector<std::string> out;
+  if (!impl_->node.IsMap()) return out;
+  for (const auto& kv : impl_->node) out.push_back(kv.first.as<std::string>());
+  return out;
+}
+
+YamlNode YamlNode::operator[](const std::string& key) const {
+  if (!impl_->node.IsMap()) throw error("expected a map with key '" + key + "'");
+  const YAML::Node child = impl_->node[key];
+  if (!child.IsDefined()) throw error("missing required key '" + key + "'" + suggestion(key, keys()));
+  auto impl = std::make_unique<Impl>();
+  impl->node = child;
+  impl->file = impl_->file;
+  impl->path = impl_->path.empty() ? key : impl_->path + "." + key;
+  impl->mark = child.Mark().line >= 0 ? child.Mark() : impl_->mark;
+  return YamlNode(std::move(impl));
+}
+
+YamlNode YamlNode::operator[](std::size_t index) const {
+  if (!impl_->node.IsSequence()) throw error("expected a list");
+  if (index >= impl_->node.size()) throw error("list has no element " + std::to_string(index));
+  auto impl = std::make_unique<Impl>();
+  impl->node = impl_->node[index];
+  impl->file = impl_->file;
+  impl->path = impl_->path + "[" + std::to_string(index) + "]";
+  impl->mark = impl->node.Mark().line >= 0 ? impl->node.Mark() : impl_->mark;
+  return YamlNode(std::move(impl));
+}
+
+void YamlNode::expectKeys(std::initializer_list<std::string> required, std::initializer_list<std::string> optional) const {
+  expectKeys(std::vector<std::string>(required), std::vector<std::string>(optional));
+}
+
+void YamlNode::expectKeys(const std::vector<std::string>& required, const std::vector<std::string>& optional) const {
+  if (!impl_->node.IsMap()) throw error("expected a map");
+  std::vector<std::string> allowed = required;
+  allowed.insert(allowed.end(), optional.begin(), optional.end());
+  for (const auto& kv : impl_->node) {
+    const std::string key = kv.first.as<std::string>();
+    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+      const std::string where = formatMark(impl_->file, kv.first.Mark());
+      const std::string full = impl_->path.empty() ? key : impl_->path + "." + key;
+      throw InputError(where + ": key '" + full + "': unknown key" + suggestion(key, allowed) +
+                       "; allowed keys: " + joinKeys(allowed));
+    }
+  }
+  for (const auto& key : required)
+    if (!impl_->node[key].IsDefined()) throw error("missing required key '" + key + "'" + suggestion(key, keys()));
+}
+
+std::string YamlNode::asString() const {
+  if (!impl_->node.IsScalar()) throw error("expected a single value (scalar)");
+  return impl_->node.Scalar();
+}
+
+double YamlNode::asDouble(Range range) const {
+  const std::string s = asString();
+  double x = 0;
+  std::size_t used = 0;
+  try {
+    x = std::stod(s, &used);
+  } catch (...) {
+    used = 0;
+  }
+  if (used == 0 || used != s.size()) throw error("expected a number, got '" + s + "'");
+  if (!std::isfinite(x)) throw error("value must be finite, got '" + s + "'");
+  if (!range.contains(x)) throw error("value " + formatDouble(x) + " outside the allowed range " + range.describe());
+  return x;
+}
+
+int YamlNode::asInt(Range range) const {
+  const std::string s = asString();
+  std::size_t used = 0;
+  long v = 0;
+  try {
+    v = std::stol(s, &used);
+  } catch (...) {
+    used = 0;
+  }
+  if (used == 0 || used != s.size()) throw error("expected an integer, got '" + s + "'");
+  if (!range.contains(static_cast<double>(v)))
+    throw error("value " + s + " outside the allowed range " + range.describe());
+  return static_cast<int>(v);
+}
+
+bool YamlNode::asBool() const {
+  const std::string s = asString();
+  if (s == "true" || s == "True" || s == "yes" || s == "on") return true;
+  if (s == "false" || s == "False" || s == "no" || s == "off") return false;
+  throw error("expected true or false, got '" + s + "'");
+}
+
+std::vector<double> YamlNode::asDoubleVector(std::size_t n, Range range) const {
+  if (!impl_->node.IsSequence()) throw error("expected a list of numbers");
+  if (n != 0 && impl_->node.size() != n)
+    throw error("expected " + std::to_string(n) + " numbers, got " + std::to_string(impl_->node.size()));
+  std::vector<double> out;
+  for (std::size_t i = 0; i < impl_->node.size(); ++i) out.push_back((*this)[i].asDouble(range));
+  return out;
+}
+
+double YamlNode::getDouble(const std::string& key, Range range) const { return (*this)[key].asDouble(range); }
+int YamlNode::getInt(const std::string& key, Range range) const { return (*this)[key].asInt(range); }
+bool YamlNode::getBool(const std::string& key) const { return (*this)[key].asBool(); }
+std::string YamlNode::getString(const std::string& key) const { return (*this)[key].asString(); }
+
+std::string YamlNode::getChoice(const std::string& key, const std::vector<std::string>& allowed) const {
+  const YamlNode n = (*this)[key];
+  const std::string s = n.asString();
+  if (std::find(allowed.begin(), allowed.end(), s) == allowed.end())
+    throw n.error("unknown value '" + s + "'" + suggestion(s, allowed) + "; allowed: " + joinKeys(allowed));
+  return s;
+}
+
+double YamlNode::getDouble(const std::string& key, double fallback, Range range) const {
+  return has(key) ? getDouble(key, range) : fallback;
+}
+bool YamlNode::getBool(const std::string& key, bool fallback) const { return has(key) ? getBool(key) : fallback; }
+std::string YamlNode::getString(const std::string& key, const std::string& fallback) const {
+  return has(key) ? getString(key) : fallback;
+}
+
+}  // namespace bioloco

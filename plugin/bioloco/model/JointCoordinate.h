@@ -1,0 +1,57 @@
+#pragma once
+/** @file
+ * A named scalar joint coordinate of a Simbody mobilizer, with the affine map from the mobilizer's q to the
+ * GH2010 inner angle φ that muscle geometry and soft limits use: φ = offset + sign·q (rad). The mobilizer's q
+ * must have qdot = u (Pin, Slider, Universal, Gimbal; not Ball or Free), so the matching generalized speed and
+ * mobility force share the index. Source for the inner-angle convention: geyer_herr_2010.md §1.2.
+ */
+#include <string>
+
+#include <Simbody.h>
+
+namespace bioloco {
+
+class JointCoordinate {
+ public:
+  JointCoordinate() = default;
+  /** `which` selects the q (and u) of the mobilizer; φ = offset_rad + sign·q. */
+  JointCoordinate(std::string name, const SimTK::MobilizedBody& mobod, int which, double offset_rad, double sign)
+      : name_(std::move(name)), mobod_(mobod.getMobilizedBodyIndex()), which_(which), offset_(offset_rad),
+        sign_(sign) {}
+
+  const std::string& name() const { return name_; }
+  SimTK::MobilizedBodyIndex mobilizedBodyIndex() const { return mobod_; }
+  int which() const { return which_; }
+  double offset() const { return offset_; }
+  double sign() const { return sign_; }
+
+  /** Inner angle φ (rad). Requires Stage::Model (q is state). */
+  double angle(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s) const {
+    return offset_ + sign_ * matter.getMobilizedBody(mobod_).getOneQ(s, which_);
+  }
+  /** dφ/dt (rad/s). */
+  double angularVelocity(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s) const {
+    return sign_ * matter.getMobilizedBody(mobod_).getOneU(s, which_);
+  }
+  /** Sets q so that φ = phi_rad. */
+  void setAngle(const SimTK::SimbodyMatterSubsystem& matter, SimTK::State& s, double phi_rad) const {
+    matter.getMobilizedBody(mobod_).setOneQ(s, which_, (phi_rad - offset_) / sign_);
+  }
+  void setAngularVelocity(const SimTK::SimbodyMatterSubsystem& matter, SimTK::State& s, double dphi) const {
+    matter.getMobilizedBody(mobod_).setOneU(s, which_, dphi / sign_);
+  }
+  /** Adds a torque τ_φ (N·m, acting to increase φ) as the generalized force sign·τ_φ on the mobilizer. */
+  void applyTorque(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s, double torque,
+                   SimTK::Vector& mobilityForces) const {
+    matter.getMobilizedBody(mobod_).applyOneMobilityForce(s, which_, sign_ * torque, mobilityForces);
+  }
+
+ private:
+  std::string name_;
+  SimTK::MobilizedBodyIndex mobod_;
+  int which_ = 0;
+  double offset_ = 0.0;
+  double sign_ = 1.0;
+};
+
+}  // namespace bioloco

@@ -1,0 +1,131 @@
+#include "bioloco/muscle/MuscleSet.h"
+
+#include <cmath>
+
+#include "bioloco/io/InputError.h"
+#include "bioloco/io/YamlNode.h"
+
+namespace bioloco {
+namespace {
+
+constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+
+JointAttachment parseJoint(const YamlNode& n) {
+  n.expectKeys({"joint", "action", "moment_arm_m", "phi_ref_deg", "rho"}, {"phi_max_deg"});
+  JointAttachment j;
+  j.joint = n.getString("joint");
+  const std::string action =
+      n.getChoice("action", {"extension", "plantarflexion", "flexion", "dorsiflexion"});
+  j.action_sign = (action == "extension" || action == "plantarflexion") ? +1 : -1;
+  j.moment_arm_m = n.getDouble("moment_arm_m", Range::positive());
+  j.phi_ref_rad = n.getDouble("phi_ref_deg", Range::closed(0, 360)) * kDegToRad;
+  j.rho = n.getDouble("rho", Range::positive());
+  j.variable_arm = n.has("phi_max_deg");
+  if (j.variable_arm) j.phi_max_rad = n.getDouble("phi_max_deg", Range::closed(0, 360)) * kDegToRad;
+  return j;
+}
+
+MusculotendonParameters parseMuscle(const std::string& name, const YamlNode& n, double tau, double uMin) {
+  n.expectKeys({"max_isometric_force_N", "optimal_fiber_length_m", "tendon_slack_length_m",
+                "max_contraction_velocity_lopt_per_s", "joints"},
+               {"slow_twitch_fraction", "mass_kg", "activation_time_constant_s"});
+  MusculotendonParameters m;
+  m.name = name;
+  m.max_isometric_force_N = n.getDouble("max_isometric_force_N", Range::positive());
+  m.optimal_fiber_length_m = n.getDouble("optimal_fiber_length_m", Range::positive());
+  m.tendon_slack_length_m = n.getDouble("tendon_slack_length_m", Range::positive());
+  m.max_contraction_velocity_lopt_per_s = n.getDouble("max_contraction_velocity_lopt_per_s", Range::positive());
+  m.slow_twitch_fraction = n.getDouble("slow_twitch_fraction", 0.5, Range::closed(0, 1));
+  m.mass_kg = n.getDouble("mass_kg", 0.0, Range::nonNegative());
+  m.activation_time_constant_s = n.getDouble("activation_time_constant_s", tau, Range::positive());
+  m.min_excitation = uMin;
+  const YamlNode joints = n["joints"];
+  if (!joints.isSequence() || joints.size() == 0) throw joints.error("expected a non-empty list of joints");
+  for (std::size_t i = 0; i < joints.size(); ++i) m.joints.push_back(parseJoint(joints[i]));
+  return m;
+}
+
+MetabolicEnergyModelOptions parseMetabolics(const YamlNode& n) {
+  n.expectKeys({"model"}, {"maintenance_driver", "shortening_heat_force", "include_negative_work",
+                           "forbid_negative_total_power", "enforce_minimum_heat_rate", "basal_rate_W_per_kg",
+                           "specific_tension_Pa", "muscle_density_kg_per_m3"});
+  MetabolicEnergyModelOptions o;
+  metabolicPresetFromName(n.getChoice("model", {"paper", "opensim_bhargava2004", "umberger2010"}), &o);
+  if (n.has("maintenance_driver"))
+    o.maintenance_uses_excitation = n.getChoice("maintenance_driver", {"activation", "excitation"}) == "excitation";
+  if (n.has("shortening_heat_force"))
+    o.shortening_heat_uses_fiber_force = n.getChoice("shortening_heat_force", {"mtu", "fiber"}) == "fiber";
+  o.include_negative_work = n.getBool("include_negative_work", o.include_negative_work);
+  o.forbid_negative_total_power = n.getBool("forbid_negative_total_power", o.forbid_negative_total_power);
+  o.enforce_minimum_heat_rate = n.getBool("enforce_minimum_heat_rate", o.enforce_minimum_heat_rate);
+  o.basal_rate_W_per_kg = n.getDouble("basal_rate_W_per_kg", o.basal_rate_W_per_kg, Range::nonNegative());
+  o.specific_tension_Pa = n.getDouble("specific_tension_Pa", o.specific_tension_Pa, Range::positive());
+  o.muscle_density_kg_per_m3 = n.getDouble("muscle_density_kg_per_m3", o.muscle_density_kg_per_m3, Range::positive());
+  return o;
+}
+
+MuscleSet parse(const YamlNode& root) {
+  root.expectKeys({"format", "curves", "activation", "muscles"}, {"name", "source", "options", "metabolics"});
+  const YamlNode format = root["format"];
+  if (format.asString() != "bioloco-muscle-set/1")
+    throw format.error("unsupported format '" + format.asString() + "' (expected bioloco-muscle-set/1)");
+  MuscleSet set;
+  set.name = root.getString("name", "");
+  set.source = root.getString("source", "");
+
+  MuscleCurveParameters& c = set.curves;
+  if (root.has("options")) {
+    const YamlNode o = root["options"];
+    o.expectKeys({}, {"fl_exponent", "pe_scaled_by_fv", "tendon_curve"});
+    c.fl_exponent = o.getDouble("fl_exponent", c.fl_exponent, Range::closed(1, 10));
+    c.pe_scaled_by_fv = o.getBool("pe_scaled_by_fv", c.pe_scaled_by_fv);
+    if (o.has("tendon_curve"))
+      parseTendonCurve(o.getChoice("tendon_curve", {"gh2010_quadratic", "thelen2003_exponential"}), &c.tendon_curve);
+  }
+  const YamlNode k = root["curves"];
+  k.expectKeys({"tendon_reference_strain", "fl_width", "fl_value_at_width", "fv_curvature", "fv_eccentric_force",
+                "fv_eccentric_shape", "fv_inverse_extension_slope"},
+               {"fv_denominator_floor"});
+  c.tendon_reference_strain = k.getDouble("tendon_reference_strain", Range::positive());
+  c.fl_width = k.getDouble("fl_width", {0.0, 1.0, true});
+  c.fl_value_at_width = k.getDouble("fl_value_at_width", {0.0, 1.0, true});
+  c.fv_curvature = k.getDouble("fv_curvature", Range::positive());
+  c.fv_eccentric_force = k.getDouble("fv_eccentric_force", {1.0, 10.0, true});
+  c.fv_eccentric_shape = k.getDouble("fv_eccentric_shape", Range::positive());
+  c.fv_inverse_extension_slope = k.getDouble("fv_inverse_extension_slope", Range::positive());
+  c.fv_denominator_floor = k.getDouble("fv_denominator_floor", c.fv_denominator_floor, Range::positive());
+
+  const YamlNode act = root["activation"];
+  act.expectKeys({"time_constant_s", "min_excitation"});
+  const double tau = act.getDouble("time_constant_s", Range::positive());
+  const double uMin = act.getDouble("min_excitation", Range::closed(0, 0.5));
+
+  if (root.has("metabolics")) set.metabolics = parseMetabolics(root["metabolics"]);
+
+  const YamlNode muscles = root["muscles"];
+  if (!muscles.isMap() || muscles.size() == 0) throw muscles.error("expected a map of muscle names to parameters");
+  for (const std::string& name : muscles.keys()) set.muscles.push_back(parseMuscle(name, muscles[name], tau, uMin));
+  return set;
+}
+
+}  // namespace
+
+const MusculotendonParameters* MuscleSet::find(const std::string& n) const {
+  for (const auto& m : muscles)
+    if (m.name == n) return &m;
+  return nullptr;
+}
+
+const MusculotendonParameters& MuscleSet::get(const std::string& n) const {
+  if (const auto* m = find(n)) return *m;
+  std::string known;
+  for (const auto& m : muscles) known += (known.empty() ? "" : ", ") + m.name;
+  throw InputError("unknown muscle '" + n + "' in muscle set '" + name + "'; known muscles: " + known);
+}
+
+MuscleSet loadMuscleSet(const std::string& path) { return parse(YamlNode::loadFile(path)); }
+MuscleSet parseMuscleSet(const std::string& text, const std::string& source) {
+  return parse(YamlNode::loadString(text, source));
+}
+
+}  // namespace bioloco

@@ -1,0 +1,35 @@
+#pragma once
+/** @file
+ * A muscle set: the element-law constants and options shared by all MTUs, the metabolic model options, and
+ * the parameters of each MTU type, as loaded from a muscle-set YAML file (format in docs/muscle_set_format.md,
+ * shipped example `models/muscles/gh2010.yaml`).
+ */
+#include <string>
+#include <vector>
+
+#include "bioloco/metrics/MetabolicEnergyModel.h"
+#include "bioloco/muscle/MuscleCurves.h"
+#include "bioloco/muscle/MusculotendonParameters.h"
+
+namespace bioloco {
+
+struct MuscleSet {
+  /** Name and citation text from the file. */
+  std::string name, source;
+  MuscleCurveParameters curves;
+  MetabolicEnergyModelOptions metabolics;
+  std::vector<MusculotendonParameters> muscles;
+
+  /** The MTU called `name`, or nullptr. */
+  const MusculotendonParameters* find(const std::string& name) const;
+  /** The MTU called `name`; throws InputError listing the known names if absent. */
+  const MusculotendonParameters& get(const std::string& name) const;
+};
+
+/** Loads and validates a muscle-set file. Unknown or missing keys, wrong types and out-of-range values throw
+ *  InputError naming file, line, column and key. */
+MuscleSet loadMuscleSet(const std::string& path);
+/** Same, from text (tests). */
+MuscleSet parseMuscleSet(const std::string& yaml_text, const std::string& source_name);
+
+}  // namespace bioloco

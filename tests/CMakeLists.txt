@@ -1,0 +1,20 @@
+# GoogleTest suite, one executable, registered with CTest test by test.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+file(GLOB_RECURSE BIOLOCO_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/test_*.cpp)
+add_executable(bioloco_tests ${BIOLOCO_TEST_SOURCES})
+target_link_libraries(bioloco_tests PRIVATE bioloco GTest::gtest GTest::gtest_main)
+target_compile_definitions(bioloco_tests PRIVATE
+  BIOLOCO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  BIOLOCO_BINARY_DIR="${PROJECT_BINARY_DIR}")
+gtest_discover_tests(bioloco_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+
+# The installed package works for a consumer: install into a scratch prefix, then configure, build and run
+# a tiny project that links bioloco::bioloco through find_package(bioloco).
+add_test(NAME install_consumer
+  COMMAND ${CMAKE_COMMAND}
+    -DBIOLOCO_BINARY_DIR=${PROJECT_BINARY_DIR}
+    -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+    -DWORK_DIR=${PROJECT_BINARY_DIR}/consumer_check
+    -DCMAKE_GENERATOR=${CMAKE_GENERATOR}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_check.cmake)

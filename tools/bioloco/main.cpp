@@ -1,0 +1,45 @@
+// bioloco: command-line entry point. Exit status: 0 success, 1 runtime failure, 2 bad input.
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <string>
+
+#include "CommandLine.h"
+
+namespace {
+
+const bioloco::cli::Command kCommands[] = {
+    {"mtu-experiment", "muscle experiments (activation step, twitch, force-length, quick release) on a muscle set",
+     bioloco::cli::runMtuExperiment},
+    {"metabolics", "metabolic energy rates for muscle states read from CSV (cross-checks)",
+     bioloco::cli::runMetabolics},
+};
+
+void usage(FILE* out) {
+  std::fprintf(out, "usage: bioloco COMMAND [ARGS]   (bioloco COMMAND --help for details)\n\ncommands:\n");
+  for (const auto& c : kCommands) std::fprintf(out, "  %-16s %s\n", c.name, c.summary);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
+    usage(argc < 2 ? stderr : stdout);
+    return argc < 2 ? 2 : 0;
+  }
+  for (const auto& c : kCommands) {
+    if (std::strcmp(argv[1], c.name) != 0) continue;
+    try {
+      return c.run(argc - 1, argv + 1);
+    } catch (const bioloco::InputError& e) {
+      std::fprintf(stderr, "bioloco %s: error: %s\n", c.name, e.what());
+      return 2;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "bioloco %s: failed: %s\n", c.name, e.what());
+      return 1;
+    }
+  }
+  std::fprintf(stderr, "bioloco: unknown command '%s'\n", argv[1]);
+  usage(stderr);
+  return 2;
+}

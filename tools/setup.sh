@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Installs bioloco's Debian 12 build and run dependencies. Idempotent: packages that are already
+# installed are skipped, so a second run costs a dpkg query only. Run as root (or with sudo).
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build ccache pkg-config
+  libsimbody-dev libeigen3-dev libceres-dev libvtk9-dev libgtest-dev libyaml-cpp-dev
+  libopenmpi-dev openmpi-bin xvfb xauth
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "[setup] all ${#packages[@]} Debian packages present"
+  exit 0
+fi
+
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+echo "[setup] installing: ${missing[*]}"
+$SUDO apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+echo "[setup] done"
