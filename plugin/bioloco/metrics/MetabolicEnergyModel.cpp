@@ -66,7 +66,15 @@ double MetabolicEnergyModel::basalRate(double bodyMass) const {
 MetabolicRates MetabolicEnergyModel::rates(const MetabolicInputs& in, double mass, double lambda) const {
   MetabolicRates r = options_.kind == MetabolicModelKind::Umberger2010 ? umberger(in, mass, lambda)
                                                                        : bhargava(in, mass, lambda);
-  // Optional floors, in OpenSim's order: the 1 W/kg heat floor, then the non-negative total.
+  // Optional floors, in the order of OpenSim 4.6's probes (Bhargava2004MuscleMetabolicsProbe::computeProbeInputs):
+  // first raise the shortening heat so that Ȧ + Ṁ + Ṡ + Ẇ ≥ 0, then floor the heat Ȧ + Ṁ + Ṡ at 1 W/kg. The total
+  // is the same in either order; the order decides the split into terms when the clamp brings the heat below
+  // 1 W/kg (validation/opensim_metabolics_crosscheck.py). OpenSim has no per-term split of a floored heat; here
+  // it is booked as Ȧ = 1 W/kg·m, Ṁ = Ṡ = 0.
+  if (options_.forbid_negative_total_power) {
+    const double total = r.activation_heat_W + r.maintenance_heat_W + r.shortening_heat_W + r.work_rate_W;
+    if (total < 0.0) r.shortening_heat_W -= total;
+  }
   if (options_.enforce_minimum_heat_rate &&
       r.activation_heat_W + r.maintenance_heat_W + r.shortening_heat_W < 1.0 * mass) {
     r.activation_heat_W = 1.0 * mass;
@@ -74,10 +82,6 @@ MetabolicRates MetabolicEnergyModel::rates(const MetabolicInputs& in, double mas
     r.shortening_heat_W = 0.0;
   }
   r.total_W = r.activation_heat_W + r.maintenance_heat_W + r.shortening_heat_W + r.work_rate_W;
-  if (options_.forbid_negative_total_power && r.total_W < 0.0) {
-    r.shortening_heat_W -= r.total_W;
-    r.total_W = 0.0;
-  }
   return r;
 }
 
