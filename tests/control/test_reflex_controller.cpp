@@ -94,6 +94,7 @@ struct TwoLegRig {
         mtus.push_back(std::make_unique<MusculotendonForce>(forces, matter, m, set.curves, met, c, &forward,
                                                             ReflexController::channel(l, static_cast<MuscleType>(i))));
         lw.mtus[i] = mtus.back().get();
+        lw.channels[i] = ReflexController::channel(l, static_cast<MuscleType>(i));
       }
       lw.hip = L.c["hip"];
       lw.knee = L.c["knee"];

@@ -35,9 +35,15 @@ class ReflexController::Impl : public SimTK::Force::Custom::Implementation, publ
   Impl(const SimTK::GeneralForceSubsystem& f, const SimTK::SimbodyMatterSubsystem& m, const ReflexControllerWiring& w,
        const ReflexControllerParameters& p)
       : forces_(f), matter_(m), w_(w), p_(p) {
-    for (const auto& leg : w_.legs)
-      for (const auto* mtu : leg.mtus)
-        if (!mtu) throw std::invalid_argument("ReflexController: a leg is missing one of its 8 MTUs");
+    for (int leg = 0; leg < 2; ++leg)
+      for (int i = 0; i < kNumMuscleTypes; ++i) {
+        if (!w_.legs[leg].mtus[i]) throw std::invalid_argument("ReflexController: a leg is missing one of its 8 MTUs");
+        const int ch = w_.legs[leg].channels[i];
+        if (ch < 0) throw std::invalid_argument("ReflexController: negative excitation channel");
+        if (static_cast<int>(channelMap_.size()) <= ch) channelMap_.resize(ch + 1, -1);
+        if (channelMap_[ch] >= 0) throw std::invalid_argument("ReflexController: two MTUs share a channel");
+        channelMap_[ch] = leg * kNumMuscleTypes + i;
+      }
     const double maxDelay = std::max({p_.delay_hip_s, p_.delay_knee_s, p_.delay_ankle_s, p_.delay_contact_s});
     proto_.delays = DelayLine(kNumSignals, 1.0 / p_.sample_rate_Hz, maxDelay + 0.01);
     for (int i = 0; i < kNumMuscleTypes; ++i) {
@@ -232,7 +238,10 @@ class ReflexController::Impl : public SimTK::Force::Custom::Implementation, publ
     at(M::VAS) += vas;
   }
 
-  double getExcitation(const State& s, int channel) const override { return excitations(s)[channel]; }
+  double getExcitation(const State& s, int channel) const override {
+    if (channel < 0 || channel >= static_cast<int>(channelMap_.size()) || channelMap_[channel] < 0) return 0.0;
+    return excitations(s)[channelMap_[channel]];
+  }
 
   void initialize(State& s) const {
     const SimTK::System& sys = forces_.getSystem();
@@ -257,6 +266,7 @@ class ReflexController::Impl : public SimTK::Force::Custom::Implementation, publ
   ReflexControllerParameters p_;
   ReflexControllerState proto_;
   std::array<double, kNumMuscleTypes> muscleDelay_{};
+  std::vector<int> channelMap_;  // model channel → controller index
   mutable SimTK::DiscreteVariableIndex dv_;
   mutable SimTK::CacheEntryIndex uCache_;
 };

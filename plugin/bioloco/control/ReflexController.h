@@ -31,6 +31,8 @@ namespace bioloco {
 struct ReflexLegWiring {
   /** The leg's MTUs by MuscleType order (GLU, HFL, HAM, RF, VAS, GAS, SOL, TA); not owned. */
   std::array<const MusculotendonForce*, kNumMuscleTypes> mtus{};
+  /** The excitation channel each of those MTUs reads (the model's numbering). */
+  std::array<int, kNumMuscleTypes> channels{};
   /** Sagittal coordinates (GH2010 inner angles). */
   JointCoordinate hip, knee, ankle;
   /** The ankle joint centre, on the foot body, for d̃. */
@@ -63,13 +65,14 @@ struct ReflexLegState {
 
 class ReflexController : public SimTK::Force::Custom {
  public:
-  /** Adds the controller to `forces`. Channel i of the excitation source is leg i/8, MuscleType i%8. */
+  /** Adds the controller to `forces`. The excitation source answers the channels given in the wiring; the
+   *  controller's own order (getExcitations) is leg-major, MuscleType order: index = leg·8 + type. */
   ReflexController(SimTK::GeneralForceSubsystem& forces, const SimTK::SimbodyMatterSubsystem& matter,
                    const ReflexControllerWiring& wiring, const ReflexControllerParameters& parameters);
 
   /** The excitation source to give the MTUs (valid as long as the System lives). */
   const ExcitationSource& excitationSource() const;
-  /** Channel of (leg, muscle). */
+  /** Index of (leg, muscle) in getExcitations(). */
   static int channel(int leg, MuscleType m) { return leg * kNumMuscleTypes + static_cast<int>(m); }
 
   /** Fills the delay history with the current (constant) signals and sets each leg's phase from its contact:
@@ -84,7 +87,7 @@ class ReflexController : public SimTK::Force::Custom {
   double getTrunkLean(const SimTK::State& s) const;
   double getNormalizedComAnkleDistance(const SimTK::State& s, int leg) const;
   bool isFootInContact(const SimTK::State& s, int leg) const;
-  /** The 16 excitations (Stage::Time). */
+  /** The 16 excitations in the controller's order (leg·8 + type), before the MTUs clamp them; Stage::Time. */
   const std::array<double, 2 * kNumMuscleTypes>& getExcitations(const SimTK::State& s) const;
   const ReflexControllerParameters& getParameters() const;
 
