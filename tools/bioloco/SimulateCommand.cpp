@@ -1,0 +1,97 @@
+// bioloco simulate MODEL.yaml --controller CONTROLLER.yaml --duration T --out DIR [options]
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include "CommandLine.h"
+#include "bioloco/io/AtomicFile.h"
+#include "bioloco/simulation/GaitSimulation.h"
+
+namespace bioloco::cli {
+
+namespace {
+const char* kHelp =
+    "usage: bioloco simulate MODEL.yaml --controller CONTROLLER.yaml --out DIR [options]\n"
+    "\n"
+    "Simulates the model driven by the reflex controller from the controller file's initial state.\n"
+    "  --duration S          simulated time (default 10)\n"
+    "  --integrator NAME     rkm (default) | rk3 | see2 | fixed_rk2 | fixed_see\n"
+    "  --accuracy A          error-controlled integrators (default 1e-3)\n"
+    "  --fixed-step S        fixed-step integrators (default 1/2400)\n"
+    "  --record-interval S   time-series sample interval (default 0.01; 0 = summary only)\n"
+    "  --no-stop-on-fall     keep simulating after a fall\n"
+    "Writes DIR/timeseries.csv (one row per sample: COM, coordinates, clinical angles, muscle and limit torques,\n"
+    "ground reaction forces, gait phase, per MTU u, a, F, lCE/lopt, vCE, metabolic rate) and, last,\n"
+    "DIR/summary.yaml. Exit status: 0 ran (fallen or not), 1 unstable (NaN or integrator failure), 2 bad input.\n";
+
+std::string yamlSummary(const SimulationSummary& s, const std::string& model, const std::string& controller,
+                        const SimulationOptions& o) {
+  std::ostringstream y;
+  y.precision(10);
+  y << "# bioloco simulate summary (written last: its presence means the run finished)\n"
+    << "model: " << model << "\ncontroller: " << controller << "\n"
+    << "integrator: " << toString(o.integrator) << "\naccuracy: " << o.accuracy << "\n"
+    << "status: " << s.status << "\n"
+    << "reason: \"" << s.reason << "\"\n"
+    << "fell: " << (s.fell ? "true" : "false") << "\n"
+    << "fall_time_s: " << s.fall_time_s << "\n"
+    << "simulated_time_s: " << s.simulated_time_s << "\n"
+    << "distance_m: " << s.distance_m << "\n"
+    << "mean_speed_mps: " << s.mean_speed_mps << "\n"
+    << "steps: " << s.steps << "\n"
+    << "stride_time_s: " << s.stride_time_s << "\n"
+    << "metabolic_energy_J: " << s.metabolic_energy_J << "\n"
+    << "basal_energy_J: " << s.basal_energy_J << "\n"
+    << "mean_metabolic_rate_W: " << s.mean_metabolic_rate_W << "\n"
+    << "cost_of_transport_J_per_kg_m: " << s.cost_of_transport_J_per_kg_m << "\n"
+    << "limit_torque_squared_mean_N2m2: " << s.limit_torque_squared_mean << "\n"
+    << "wall_time_s: " << s.wall_time_s << "\n"
+    << "real_time_factor: " << s.real_time_factor << "\n"
+    << "integrator_steps: " << s.integrator_steps << "\n"
+    << "realizations: " << s.realizations << "\n";
+  return y.str();
+}
+}  // namespace
+
+int runSimulate(int argc, char** argv) {
+  CommandLine cl(argc, argv, 1,
+                 {"--controller", "--duration", "--out", "--integrator", "--accuracy", "--fixed-step",
+                  "--record-interval"},
+                 {"--help", "--no-stop-on-fall"});
+  if (cl.has("--help")) {
+    std::printf("%s", kHelp);
+    return 0;
+  }
+  if (cl.positional().size() != 1) throw InputError("expected one model file\n" + std::string(kHelp));
+  const std::string model = cl.positional()[0], controller = cl.require("--controller"), out = cl.require("--out");
+  SimulationOptions o;
+  o.duration_s = cl.getDouble("--duration", o.duration_s);
+  if (!(o.duration_s > 0)) throw InputError("--duration must be > 0");
+  if (cl.has("--integrator") && !parseIntegratorKind(cl.get("--integrator", ""), &o.integrator))
+    throw InputError("--integrator: unknown '" + cl.get("--integrator", "") + "' (rkm, rk3, see2, fixed_rk2, fixed_see)");
+  o.accuracy = cl.getDouble("--accuracy", o.accuracy);
+  o.fixed_step_s = cl.getDouble("--fixed-step", o.fixed_step_s);
+  o.record_interval_s = cl.getDouble("--record-interval", o.record_interval_s);
+  o.stop_on_fall = !cl.has("--no-stop-on-fall");
+  if (!(o.accuracy > 0) || !(o.fixed_step_s > 0) || o.record_interval_s < 0)
+    throw InputError("--accuracy and --fixed-step must be > 0, --record-interval ≥ 0");
+
+  const GaitSimulation sim(model, controller);
+  std::filesystem::create_directories(out);
+  std::filesystem::remove(out + "/summary.yaml");  // a stale summary must not vouch for this run
+  std::fprintf(stderr, "[simulate] %s + %s: %.2f s with %s\n", model.c_str(), controller.c_str(), o.duration_s,
+               toString(o.integrator).c_str());
+  CsvTable ts(sim.timeSeriesColumns());
+  const SimulationSummary s = sim.run(o, o.record_interval_s > 0 ? &ts : nullptr);
+  if (o.record_interval_s > 0) ts.write(out + "/timeseries.csv");
+  writeFileAtomically(out + "/summary.yaml", yamlSummary(s, model, controller, o));
+  std::fprintf(stderr,
+               "[simulate] %s: %.2f s simulated, %.2f m at %.3f m/s, %d steps, CoT %.2f J/(kg m), %.1fx real time "
+               "(%.2f s wall)%s%s\n",
+               s.status.c_str(), s.simulated_time_s, s.distance_m, s.mean_speed_mps, s.steps,
+               s.cost_of_transport_J_per_kg_m, s.real_time_factor, s.wall_time_s, s.reason.empty() ? "" : ": ",
+               s.reason.c_str());
+  return s.status == "unstable" ? 1 : 0;
+}
+
+}  // namespace bioloco::cli
