@@ -1,0 +1,325 @@
+#include "bioloco/model/ModelDescription.h"
+
+#include <filesystem>
+#include <set>
+
+#include "bioloco/io/InputError.h"
+#include "bioloco/io/YamlNode.h"
+
+namespace bioloco {
+namespace {
+
+constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+
+const std::vector<std::string> kMobilizerNames = {"pin", "slider", "universal", "gimbal",
+                                                  "ball", "free", "planar", "weld"};
+
+std::array<double, 3> vec3(const YamlNode& n, Range r = Range::any()) {
+  const std::vector<double> v = n.asDoubleVector(3, r);
+  return {v[0], v[1], v[2]};
+}
+
+FrameDescription parseFrame(const YamlNode& n) {
+  n.expectKeys({}, {"position_m", "rotation_xyz_deg"});
+  FrameDescription f;
+  if (n.has("position_m")) f.position_m = vec3(n["position_m"]);
+  if (n.has("rotation_xyz_deg")) {
+    const auto r = vec3(n["rotation_xyz_deg"], Range::closed(-360, 360));
+    for (int i = 0; i < 3; ++i) f.rotation_xyz_rad[i] = r[i] * kDegToRad;
+  }
+  return f;
+}
+
+BodyDescription parseBody(const YamlNode& n) {
+  n.expectKeys({"name", "parent", "mobilizer", "mass_kg", "com_m", "inertia_kgm2"}, {"parent_frame", "child_frame"});
+  BodyDescription b;
+  b.name = n.getString("name");
+  b.parent = n.getString("parent");
+  const std::string type = n.getChoice("mobilizer", kMobilizerNames);
+  for (std::size_t i = 0; i < kMobilizerNames.size(); ++i)
+    if (kMobilizerNames[i] == type) b.mobilizer = static_cast<MobilizerType>(i);
+  if (n.has("parent_frame")) b.parent_frame = parseFrame(n["parent_frame"]);
+  if (n.has("child_frame")) b.child_frame = parseFrame(n["child_frame"]);
+  b.mass_kg = n.getDouble("mass_kg", Range::positive());
+  b.com_m = vec3(n["com_m"]);
+  const YamlNode in = n["inertia_kgm2"];
+  const std::vector<double> v = in.asDoubleVector(0);
+  if (v.size() != 3 && v.size() != 6)
+    throw in.error("expected [Ixx, Iyy, Izz] or [Ixx, Iyy, Izz, Ixy, Ixz, Iyz] (kg·m², about the COM)");
+  for (int i = 0; i < 3; ++i) {
+    if (!(v[i] >= 0)) throw in.error("principal moments must be >= 0");
+    b.inertia_moments_kgm2[i] = v[i];
+    if (v.size() == 6) b.inertia_products_kgm2[i] = v[3 + i];
+  }
+  const auto& m = b.inertia_moments_kgm2;
+  const double tol = 1e-12 * (m[0] + m[1] + m[2]);
+  if (m[0] + m[1] < m[2] - tol || m[0] + m[2] < m[1] - tol || m[1] + m[2] < m[0] - tol)
+    throw in.error("moments violate the triangle inequality (Ixx + Iyy >= Izz, ...)");
+  return b;
+}
+
+CoordinateDescription parseCoordinate(const YamlNode& n) {
+  n.expectKeys({"name", "body", "q", "type", "sign"}, {"offset_deg", "offset_m", "clinical_name"});
+  CoordinateDescription c;
+  c.name = n.getString("name");
+  c.body = n.getString("body");
+  c.q_index = n.getInt("q", Range::closed(0, 6));
+  c.rotational = n.getChoice("type", {"rotational", "translational"}) == "rotational";
+  if (c.rotational) {
+    if (n.has("offset_m")) throw n["offset_m"].error("a rotational coordinate takes offset_deg");
+    c.offset = n.getDouble("offset_deg", 0.0, Range::closed(-360, 360)) * kDegToRad;
+  } else {
+    if (n.has("offset_deg")) throw n["offset_deg"].error("a translational coordinate takes offset_m");
+    c.offset = n.getDouble("offset_m", 0.0, Range::any());
+  }
+  const YamlNode sign = n["sign"];
+  c.sign = sign.asDouble();
+  if (c.sign != 1.0 && c.sign != -1.0) throw sign.error("sign must be 1 or -1");
+  c.clinical_name = n.getString("clinical_name", c.name);
+  return c;
+}
+
+ContactModelDescription parseContactModel(const YamlNode& n) {
+  ContactModelDescription c;
+  const auto stiffness = [&](const std::string& what, std::optional<double>& si, std::optional<double>& bw) {
+    const std::string a = what + "_stiffness_N_per_m", b = what + "_stiffness_BW_per_m";
+    if (n.has(a) == n.has(b)) throw n.error("give exactly one of '" + a + "' and '" + b + "'");
+    if (n.has(a)) si = n.getDouble(a, Range::positive());
+    else bw = n.getDouble(b, Range::positive());
+  };
+  stiffness("vertical", c.vertical_stiffness_N_per_m, c.vertical_stiffness_BW_per_m);
+  stiffness("horizontal", c.horizontal_stiffness_N_per_m, c.horizontal_stiffness_BW_per_m);
+  c.vertical_max_velocity_mps = n.getDouble("vertical_max_velocity_mps", Range::positive());
+  c.horizontal_max_velocity_mps = n.getDouble("horizontal_max_velocity_mps", Range::positive());
+  c.stick_friction_coefficient = n.getDouble("stick_friction_coefficient", Range::nonNegative());
+  c.slide_friction_coefficient = n.getDouble("slide_friction_coefficient", Range::nonNegative());
+  c.stick_velocity_mps = n.getDouble("stick_velocity_mps", Range::positive());
+  c.ground_height_m = n.getDouble("ground_height_m", 0.0, Range::any());
+  return c;
+}
+
+ContactPointDescription parseContactPoint(const YamlNode& n) {
+  n.expectKeys({"name", "body", "position_m"}, {"radius_m"});
+  ContactPointDescription p;
+  p.name = n.getString("name");
+  p.body = n.getString("body");
+  p.position_m = vec3(n["position_m"]);
+  p.radius_m = n.getDouble("radius_m", 0.0, Range::nonNegative());
+  return p;
+}
+
+YamlNode sequence(const YamlNode& parent, const std::string& key) {
+  YamlNode s = parent[key];
+  if (!s.isSequence()) throw s.error("expected a list");
+  return s;
+}
+
+void requireUnique(std::set<std::string>& seen, const YamlNode& n, const std::string& what) {
+  const std::string name = n.getString("name");
+  if (!seen.insert(name).second) throw n["name"].error("duplicate " + what + " name '" + name + "'");
+}
+
+ModelDescription parse(const YamlNode& root, const std::string& base_dir) {
+  root.expectKeys({"format", "gravity_mps2", "bodies"},
+                  {"name", "source", "coordinates", "contact", "muscles", "soft_limits", "default_pose"});
+  const YamlNode format = root["format"];
+  if (format.asString() != "bioloco-model/1")
+    throw format.error("unsupported format '" + format.asString() + "' (expected bioloco-model/1)");
+  ModelDescription d;
+  d.name = root.getString("name", "");
+  d.source = root.getString("source", "");
+  d.gravity_mps2 = vec3(root["gravity_mps2"]);
+
+  // Bodies, parents first.
+  std::set<std::string> names;
+  const YamlNode bodies = sequence(root, "bodies");
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    const YamlNode b = bodies[i];
+    requireUnique(names, b, "body");
+    BodyDescription body = parseBody(b);
+    if (body.name == "ground") throw b["name"].error("'ground' is reserved");
+    if (body.parent != "ground" && !d.findBody(body.parent))
+      throw b["parent"].error("unknown parent '" + body.parent + "' (parents must be listed before children)");
+    d.bodies.push_back(body);
+  }
+
+  // Coordinates.
+  std::set<std::string> coordNames;
+  if (root.has("coordinates")) {
+    const YamlNode cs = sequence(root, "coordinates");
+    for (std::size_t i = 0; i < cs.size(); ++i) {
+      const YamlNode c = cs[i];
+      requireUnique(coordNames, c, "coordinate");
+      CoordinateDescription cd = parseCoordinate(c);
+      const BodyDescription* b = d.findBody(cd.body);
+      if (!b) throw c["body"].error("unknown body '" + cd.body + "'");
+      if (!mobilizerHasScalarCoordinates(b->mobilizer))
+        throw c["body"].error(std::string("body '") + cd.body + "' has a " + mobilizerTypeName(b->mobilizer) +
+                              " mobilizer, whose q cannot carry a coordinate (needs qdot = u)");
+      if (cd.q_index >= mobilizerNumQ(b->mobilizer))
+        throw c["q"].error("q " + std::to_string(cd.q_index) + " out of range: a " +
+                           mobilizerTypeName(b->mobilizer) + " mobilizer has " +
+                           std::to_string(mobilizerNumQ(b->mobilizer)) + " q");
+      d.coordinates.push_back(cd);
+    }
+  }
+
+  // Contact.
+  if (root.has("contact")) {
+    const YamlNode c = root["contact"];
+    c.expectKeys({"model", "points", "vertical_max_velocity_mps", "horizontal_max_velocity_mps",
+                  "stick_friction_coefficient", "slide_friction_coefficient", "stick_velocity_mps"},
+                 {"vertical_stiffness_N_per_m", "vertical_stiffness_BW_per_m", "horizontal_stiffness_N_per_m",
+                  "horizontal_stiffness_BW_per_m", "ground_height_m"});
+    c.getChoice("model", {"gh2010"});
+    d.contact = parseContactModel(c);
+    std::set<std::string> pointNames;
+    const YamlNode ps = sequence(c, "points");
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+      requireUnique(pointNames, ps[i], "contact point");
+      ContactPointDescription p = parseContactPoint(ps[i]);
+      if (!d.findBody(p.body)) throw ps[i]["body"].error("unknown body '" + p.body + "'");
+      d.contact_points.push_back(p);
+    }
+  }
+
+  // Muscles: the set instantiated per leg.
+  if (root.has("muscles")) {
+    const YamlNode m = root["muscles"];
+    m.expectKeys({"set", "legs"});
+    const YamlNode setNode = m["set"];
+    const std::filesystem::path rel = setNode.asString();
+    d.muscle_set_path = (rel.is_absolute() ? rel : std::filesystem::path(base_dir) / rel).lexically_normal().string();
+    if (!std::filesystem::exists(d.muscle_set_path))
+      throw setNode.error("muscle set file '" + d.muscle_set_path + "' not found");
+    d.muscle_set = loadMuscleSet(d.muscle_set_path);
+    const YamlNode legs = sequence(m, "legs");
+    std::set<std::string> suffixes;
+    for (std::size_t i = 0; i < legs.size(); ++i) {
+      const YamlNode l = legs[i];
+      l.expectKeys({"suffix", "joints"}, {"muscles"});
+      LegDescription leg;
+      leg.suffix = l.getString("suffix");
+      if (!suffixes.insert(leg.suffix).second) throw l["suffix"].error("duplicate suffix '" + leg.suffix + "'");
+      const YamlNode joints = l["joints"];
+      if (!joints.isMap()) throw joints.error("expected a map from muscle-set joint names to coordinates");
+      for (const std::string& j : joints.keys()) {
+        const YamlNode v = joints[j];
+        const std::string coord = v.asString();
+        const CoordinateDescription* cd = d.findCoordinate(coord);
+        if (!cd) throw v.error("unknown coordinate '" + coord + "'");
+        if (!cd->rotational) throw v.error("coordinate '" + coord + "' is translational; muscles need angles");
+        leg.joints[j] = coord;
+      }
+      if (l.has("muscles")) {
+        const YamlNode ms = sequence(l, "muscles");
+        for (std::size_t k = 0; k < ms.size(); ++k) {
+          const std::string name = ms[k].asString();
+          if (!d.muscle_set.find(name)) {
+            std::string known;
+            for (const auto& p : d.muscle_set.muscles) known += (known.empty() ? "" : ", ") + p.name;
+            throw ms[k].error("muscle set has no MTU '" + name + "'; known: " + known);
+          }
+          leg.muscles.push_back(name);
+        }
+      } else {
+        for (const auto& p : d.muscle_set.muscles) leg.muscles.push_back(p.name);
+      }
+      for (const std::string& name : leg.muscles)
+        for (const auto& att : d.muscle_set.get(name).joints)
+          if (!leg.joints.count(att.joint))
+            throw joints.error("MTU '" + name + "' spans joint '" + att.joint + "', which this leg does not map");
+      d.legs.push_back(leg);
+    }
+  }
+
+  // Soft joint limits.
+  if (root.has("soft_limits")) {
+    const YamlNode sl = root["soft_limits"];
+    sl.expectKeys({"stiffness_Nm_per_deg", "max_velocity_deg_per_s", "limits"});
+    const double k = sl.getDouble("stiffness_Nm_per_deg", Range::positive()) / kDegToRad;
+    const double w = sl.getDouble("max_velocity_deg_per_s", Range::positive()) * kDegToRad;
+    const YamlNode ls = sequence(sl, "limits");
+    for (std::size_t i = 0; i < ls.size(); ++i) {
+      const YamlNode l = ls[i];
+      l.expectKeys({"coordinate"}, {"lower_deg", "upper_deg"});
+      SoftLimitDescription s;
+      s.coordinate = l.getString("coordinate");
+      const CoordinateDescription* cd = d.findCoordinate(s.coordinate);
+      if (!cd) throw l["coordinate"].error("unknown coordinate '" + s.coordinate + "'");
+      if (!cd->rotational) throw l["coordinate"].error("soft limits need a rotational coordinate");
+      if (l.has("lower_deg")) s.lower_rad = l.getDouble("lower_deg", Range::closed(-360, 360)) * kDegToRad;
+      if (l.has("upper_deg")) s.upper_rad = l.getDouble("upper_deg", Range::closed(-360, 360)) * kDegToRad;
+      if (!s.lower_rad && !s.upper_rad) throw l.error("give lower_deg, upper_deg or both");
+      if (s.lower_rad && s.upper_rad && !(*s.lower_rad < *s.upper_rad)) throw l.error("lower_deg must be < upper_deg");
+      s.stiffness_Nm_per_rad = k;
+      s.max_velocity_rad_per_s = w;
+      d.soft_limits.push_back(s);
+    }
+  }
+
+  // Default pose.
+  if (root.has("default_pose")) {
+    const YamlNode p = root["default_pose"];
+    if (!p.isMap()) throw p.error("expected a map coordinate -> value (deg or m)");
+    for (const std::string& name : p.keys()) {
+      const YamlNode v = p[name];
+      const CoordinateDescription* cd = d.findCoordinate(name);
+      if (!cd) throw v.error("unknown coordinate '" + name + "'");
+      d.default_pose[name] = v.asDouble() * (cd->rotational ? kDegToRad : 1.0);
+    }
+  }
+  return d;
+}
+
+}  // namespace
+
+const char* mobilizerTypeName(MobilizerType t) { return kMobilizerNames[static_cast<int>(t)].c_str(); }
+
+int mobilizerNumQ(MobilizerType t) {
+  switch (t) {
+    case MobilizerType::Pin: case MobilizerType::Slider: return 1;
+    case MobilizerType::Universal: return 2;
+    case MobilizerType::Gimbal: case MobilizerType::Planar: return 3;
+    case MobilizerType::Ball: return 4;
+    case MobilizerType::Free: return 7;
+    case MobilizerType::Weld: return 0;
+  }
+  return 0;
+}
+
+bool mobilizerHasScalarCoordinates(MobilizerType t) {
+  return t != MobilizerType::Ball && t != MobilizerType::Free && t != MobilizerType::Weld;
+}
+
+double ModelDescription::totalMass() const {
+  double m = 0;
+  for (const auto& b : bodies) m += b.mass_kg;
+  return m;
+}
+
+const BodyDescription* ModelDescription::findBody(const std::string& n) const {
+  for (const auto& b : bodies)
+    if (b.name == n) return &b;
+  return nullptr;
+}
+
+const CoordinateDescription* ModelDescription::findCoordinate(const std::string& n) const {
+  for (const auto& c : coordinates)
+    if (c.name == n) return &c;
+  return nullptr;
+}
+
+ModelDescription loadModelDescription(const std::string& path) {
+  ModelDescription d =
+      parse(YamlNode::loadFile(path), std::filesystem::path(path).parent_path().string());
+  d.file = path;
+  return d;
+}
+
+ModelDescription parseModelDescription(const std::string& text, const std::string& source_name,
+                                       const std::string& base_dir) {
+  return parse(YamlNode::loadString(text, source_name), base_dir);
+}
+
+}  // namespace bioloco

@@ -1,0 +1,125 @@
+#pragma once
+/** @file
+ * A musculoskeletal model as plain data, parsed from a model YAML file (`format: bioloco-model/1`, described in
+ * docs/model_format.md; shipped example `models/gh2010_walker.yaml`). MusculoskeletalModel turns it into a
+ * Simbody system. Every number comes from the file: nothing here has a literature default. Angles are stored
+ * in radians, lengths in metres, after conversion from the file's `_deg` / `_m` keys.
+ */
+#include <array>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bioloco/muscle/MuscleSet.h"
+
+namespace bioloco {
+
+/** A frame fixed to a body: position (m) and body-fixed X-Y-Z rotation (rad) relative to the body frame. */
+struct FrameDescription {
+  std::array<double, 3> position_m{0, 0, 0};
+  std::array<double, 3> rotation_xyz_rad{0, 0, 0};
+};
+
+/** Simbody mobilizer kinds a body may use to join its parent. */
+enum class MobilizerType { Pin, Slider, Universal, Gimbal, Ball, Free, Planar, Weld };
+/** Lower-case YAML name ("pin", ...). */
+const char* mobilizerTypeName(MobilizerType t);
+/** Number of generalized coordinates q of a mobilizer type (Ball 4, Free 7: quaternions). */
+int mobilizerNumQ(MobilizerType t);
+/** True where qdot = u, so a q can carry a JointCoordinate (not Ball, Free, Weld). */
+bool mobilizerHasScalarCoordinates(MobilizerType t);
+
+struct BodyDescription {
+  std::string name;
+  std::string parent;              ///< "ground" or an earlier body
+  MobilizerType mobilizer = MobilizerType::Weld;
+  FrameDescription parent_frame;   ///< mobilizer frame F on the parent
+  FrameDescription child_frame;    ///< mobilizer frame M on this body
+  double mass_kg = 0;
+  std::array<double, 3> com_m{0, 0, 0};          ///< centre of mass in the body frame (m)
+  std::array<double, 3> inertia_moments_kgm2{0, 0, 0};   ///< Ixx, Iyy, Izz about the COM, body axes (kg·m²)
+  std::array<double, 3> inertia_products_kgm2{0, 0, 0};  ///< Ixy, Ixz, Iyz about the COM (kg·m²)
+};
+
+/** A named scalar coordinate: value = offset + sign·q, where q is mobilizer q number `q_index` of `body`.
+ *  Rotational coordinates are GH2010 inner angles (rad); translational ones are positions (m). */
+struct CoordinateDescription {
+  std::string name;
+  std::string body;
+  int q_index = 0;
+  bool rotational = true;
+  double offset = 0;   ///< rad (rotational) or m (translational)
+  double sign = 1;     ///< +1 or −1
+  /** Name of the raw q in OpenSim conventions (e.g. "hip_flexion_r"; q in rad or m), used by exporters. */
+  std::string clinical_name;
+};
+
+/** A ground-contact point: a sphere of `radius_m` centred at `position_m` in `body`'s frame. */
+struct ContactPointDescription {
+  std::string name;
+  std::string body;
+  std::array<double, 3> position_m{0, 0, 0};
+  double radius_m = 0;
+};
+
+/** GH2010 ground contact law constants (geyer_herr_2010.md §1.3), per contact point. */
+struct ContactModelDescription {
+  /** Vertical stiffness k_gy (N/m). Resolved: either given in N/m or as body weights per metre. */
+  std::optional<double> vertical_stiffness_N_per_m;
+  std::optional<double> vertical_stiffness_BW_per_m;
+  double vertical_max_velocity_mps = 0;    ///< v_gy,max (m/s)
+  std::optional<double> horizontal_stiffness_N_per_m;   ///< k_gx (N/m), or:
+  std::optional<double> horizontal_stiffness_BW_per_m;
+  double horizontal_max_velocity_mps = 0;  ///< v_gx,max (m/s)
+  double stick_friction_coefficient = 0;   ///< μ_stick
+  double slide_friction_coefficient = 0;   ///< μ_slide
+  double stick_velocity_mps = 0;           ///< slide → stick when |v_t| below this (m/s)
+  double ground_height_m = 0;              ///< height of the (horizontal) ground plane (m)
+};
+
+/** One instantiation of the muscle set for a leg: MTU names get `suffix`; `joints` maps the muscle set's joint
+ *  names (hip, knee, ankle) to coordinate names of this model; `muscles` lists the MTU types to create
+ *  (in muscle-set order when taken from the set). */
+struct LegDescription {
+  std::string suffix;
+  std::map<std::string, std::string> joints;
+  std::vector<std::string> muscles;
+};
+
+struct SoftLimitDescription {
+  std::string coordinate;
+  std::optional<double> lower_rad, upper_rad;   ///< inner angles (rad)
+  double stiffness_Nm_per_rad = 0;
+  double max_velocity_rad_per_s = 0;
+};
+
+struct ModelDescription {
+  std::string name, source;
+  std::string file;                            ///< the model file read ("" when parsed from text)
+  std::array<double, 3> gravity_mps2{0, 0, 0};
+  std::vector<BodyDescription> bodies;         ///< parents before children
+  std::vector<CoordinateDescription> coordinates;
+  std::vector<ContactPointDescription> contact_points;
+  std::optional<ContactModelDescription> contact;   ///< present iff contact points are
+  std::string muscle_set_path;                 ///< resolved path ("" when the model has no muscles)
+  MuscleSet muscle_set;                        ///< loaded from muscle_set_path
+  std::vector<LegDescription> legs;
+  std::vector<SoftLimitDescription> soft_limits;
+  /** Default pose: coordinate name → value (inner angle in rad, or m). Unlisted coordinates keep q = 0. */
+  std::map<std::string, double> default_pose;
+
+  double totalMass() const;
+  const BodyDescription* findBody(const std::string& name) const;
+  const CoordinateDescription* findCoordinate(const std::string& name) const;
+};
+
+/** Loads and validates a model file; the muscle set path is relative to the model file's folder. Unknown or
+ *  missing keys, wrong types, out-of-range values and dangling names throw InputError naming file, line,
+ *  column and key. */
+ModelDescription loadModelDescription(const std::string& path);
+/** Same, from text; `base_dir` resolves the muscle-set path. */
+ModelDescription parseModelDescription(const std::string& yaml_text, const std::string& source_name,
+                                       const std::string& base_dir);
+
+}  // namespace bioloco

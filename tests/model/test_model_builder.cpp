@@ -1,0 +1,278 @@
+// Model YAML builder, the GH2010 walker, and the GH2010 ground contact law (geyer_herr_2010.md §1).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "bioloco/io/InputError.h"
+#include "bioloco/model/ModelDescription.h"
+#include "bioloco/model/MusculoskeletalModel.h"
+
+namespace bioloco {
+namespace {
+
+std::string sourcePath(const std::string& rel) { return std::string(BIOLOCO_SOURCE_DIR) + "/" + rel; }
+
+// ---------------------------------------------------------------------------------------------------------
+// The GH2010 walker.
+
+TEST(ModelBuilder, Gh2010WalkerHasThePaperStructure) {
+  const ModelDescription d = loadModelDescription(sourcePath("models/gh2010_walker.yaml"));
+  const MusculoskeletalModel model(d);
+  EXPECT_NEAR(model.getTotalMass(), 80.0, 1e-9);
+  const SimTK::State s = model.defaultState();
+  EXPECT_EQ(s.getNU(), 9);
+  EXPECT_EQ(s.getNQ(), 9);
+  EXPECT_NEAR(model.getMatter().calcSystemMass(s), 80.0, 1e-9);
+  EXPECT_EQ(model.getMuscles().size(), 16u);
+  EXPECT_EQ(model.getSoftLimits().size(), 6u);
+  ASSERT_TRUE(model.hasContact());
+  EXPECT_EQ(model.getContact().getNumPoints(), 4);
+  EXPECT_EQ(model.getMuscleChannel("SOL_r"), 0);
+  EXPECT_EQ(model.getMuscleChannel("SOL_l"), 8);
+  EXPECT_EQ(model.getMuscle("RF_l").getParameters().name, "RF_l");
+  // Contact stiffness from BW/0.01 m and BW/0.1 m.
+  EXPECT_NEAR(model.getContact().getParameters().vertical_stiffness_N_per_m, 78480, 1e-6);
+  EXPECT_NEAR(model.getContact().getParameters().horizontal_stiffness_N_per_m, 7848, 1e-6);
+  // Unknown names list the known ones.
+  try {
+    model.getMuscle("SOLE_r");
+    FAIL();
+  } catch (const std::out_of_range& e) {
+    EXPECT_NE(std::string(e.what()).find("SOL_r"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(model.getCoordinate("elbow_r"), std::out_of_range);
+  EXPECT_THROW(model.getBody("arm"), std::out_of_range);
+}
+
+TEST(ModelBuilder, Gh2010WalkerStandsOnFlatFeetCarryingBodyWeight) {
+  const MusculoskeletalModel model(loadModelDescription(sourcePath("models/gh2010_walker.yaml")));
+  SimTK::State s = model.defaultState();
+  EXPECT_LT(model.equilibrateMuscles(s), 1e-6);
+  model.getSystem().realize(s, SimTK::Stage::Acceleration);
+  const double bw = 80 * 9.81;
+  for (const std::string p : {"heel_r", "ball_r", "heel_l", "ball_l"}) {
+    const auto& o = model.getContact().getOutputs(s, model.getContact().getPointIndex(p));
+    EXPECT_TRUE(o.in_contact) << p;
+    EXPECT_NEAR(o.penetration_m, 0.0025, 1e-4) << p;  // flat feet at the static penetration
+    EXPECT_EQ(o.mode, ContactMode::Stick) << p;
+  }
+  const double grf = model.getGroundReactionForce(s, "foot_r")[1] + model.getGroundReactionForce(s, "foot_l")[1];
+  EXPECT_NEAR(grf, bw, 0.01 * bw);
+  EXPECT_NEAR(model.getGroundReactionForce(s, "foot_r")[1], model.getGroundReactionForce(s, "foot_l")[1], 1e-6);
+  EXPECT_NEAR(model.getCoordinate("knee_r").angle(model.getMatter(), s), 175 * SimTK::Pi / 180, 1e-12);
+}
+
+TEST(ModelBuilder, WalkerCoordinatesFollowTheInnerAngleConventions) {
+  const MusculoskeletalModel model(loadModelDescription(sourcePath("models/gh2010_walker.yaml")));
+  SimTK::State s = model.defaultState();
+  model.setPose(s, {{"hip_r", 150}, {"knee_r", 180}, {"ankle_r", 90}, {"pelvis_tx", 0.0}});
+  const SimTK::Vec3 hip = model.getBody("thigh_r").getBodyOriginLocation(s);
+  const SimTK::Vec3 knee = model.getBody("shank_r").getBodyOriginLocation(s);
+  EXPECT_GT(knee[0], hip[0] + 0.2);  // hip flexion (phi < 180) swings the thigh forward
+  model.setPose(s, {{"hip_r", 180}, {"knee_r", 120}});
+  const SimTK::Vec3 ankle = model.getBody("foot_r").getBodyOriginLocation(s);
+  EXPECT_LT(ankle[0], model.getBody("shank_r").getBodyOriginLocation(s)[0] - 0.3);  // knee flexion: foot back
+  EXPECT_THROW(model.setPose(s, {{"hipp_r", 1.0}}), std::out_of_range);
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// Bad input names file:line and key.
+
+const char* kMinimal = R"(format: bioloco-model/1
+gravity_mps2: [0, -9.81, 0]
+bodies:
+  - name: thigh
+    parent: ground
+    mobilizer: MOBILIZER
+    mass_kg: 1
+    com_m: [0, 0, 0]
+    inertia_kgm2: [1, 1, 1]
+coordinates:
+  - {name: hip, body: thigh, q: 0, type: rotational, offset_deg: 180, sign: -1}
+)";
+
+std::string minimal(const std::string& mobilizer, const std::string& tail = "") {
+  std::string t = kMinimal;
+  t.replace(t.find("MOBILIZER"), 9, mobilizer);
+  return t + tail;
+}
+
+std::string errorOf(const std::string& text) {
+  try {
+    parseModelDescription(text, "bad.yaml", sourcePath("models"));
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ModelBuilder, MinimalDescriptionParses) {
+  const ModelDescription d = parseModelDescription(minimal("pin"), "ok.yaml", sourcePath("models"));
+  ASSERT_EQ(d.coordinates.size(), 1u);
+  EXPECT_NEAR(d.coordinates[0].offset, SimTK::Pi, 1e-15);
+  EXPECT_EQ(MusculoskeletalModel(d).getSystem().getMatterSubsystem().getNumMobilities(), 1);
+}
+
+TEST(ModelBuilder, UnknownMobilizerTypeNamesFileLineAndKey) {
+  const std::string e = errorOf(minimal("hinge"));
+  EXPECT_NE(e.find("bad.yaml:6:"), std::string::npos) << e;
+  EXPECT_NE(e.find("bodies[0].mobilizer"), std::string::npos) << e;
+  EXPECT_NE(e.find("hinge"), std::string::npos) << e;
+}
+
+TEST(ModelBuilder, UnknownCoordinateInLegMappingNamesFileLineAndKey) {
+  const std::string e = errorOf(minimal("pin", R"(muscles:
+  set: muscles/gh2010.yaml
+  legs:
+    - suffix: _r
+      joints: {hip: hip, knee: knee_r, ankle: hip}
+)"));
+  EXPECT_NE(e.find("bad.yaml:16:"), std::string::npos) << e;
+  EXPECT_NE(e.find("muscles.legs[0].joints.knee"), std::string::npos) << e;
+  EXPECT_NE(e.find("unknown coordinate 'knee_r'"), std::string::npos) << e;
+}
+
+TEST(ModelBuilder, MissingKeyNamesFileLineAndKey) {
+  std::string text = minimal("pin");
+  text.erase(text.find("    mass_kg: 1\n"), 15);
+  const std::string e = errorOf(text);
+  EXPECT_NE(e.find("bad.yaml:4:"), std::string::npos) << e;
+  EXPECT_NE(e.find("mass_kg"), std::string::npos) << e;
+  // Coordinates on a quaternion mobilizer, unknown keys, bad signs.
+  EXPECT_NE(errorOf(minimal("ball")).find("qdot = u"), std::string::npos);
+  EXPECT_NE(errorOf(minimal("pin", "colour: red\n")).find("unknown key"), std::string::npos);
+  std::string sign = minimal("pin");
+  sign.replace(sign.find("sign: -1"), 8, "sign: -2");
+  EXPECT_NE(errorOf(sign).find("bad.yaml:11:"), std::string::npos) << errorOf(sign);
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// The GH2010 contact law on a planar box with four contact points.
+
+constexpr double kBoxMass = 10, kG = 9.81, kK = 1e4, kMuSlide = 0.8;
+
+const char* kBox = R"(format: bioloco-model/1
+gravity_mps2: [0, -9.81, 0]
+bodies:
+  - {name: box, parent: ground, mobilizer: planar, mass_kg: 10, com_m: [0, 0, 0], inertia_kgm2: [0.14, 0.14, 0.14]}
+coordinates:
+  - {name: pitch, body: box, q: 0, type: rotational, sign: 1}
+  - {name: x, body: box, q: 1, type: translational, sign: 1}
+  - {name: y, body: box, q: 2, type: translational, sign: 1}
+contact:
+  model: gh2010
+  vertical_stiffness_N_per_m: 10000
+  vertical_max_velocity_mps: 0.03
+  horizontal_stiffness_N_per_m: 1000
+  horizontal_max_velocity_mps: 0.03
+  stick_friction_coefficient: 0.9
+  slide_friction_coefficient: 0.8
+  stick_velocity_mps: 0.01
+  points:
+    - {name: rear_left, body: box, position_m: [-0.2, -0.05, -0.1]}
+    - {name: rear_right, body: box, position_m: [-0.2, -0.05, 0.1]}
+    - {name: front_left, body: box, position_m: [0.2, -0.05, -0.1]}
+    - {name: front_right, body: box, position_m: [0.2, -0.05, 0.1]}
+)";
+
+struct Box {
+  MusculoskeletalModel model{parseModelDescription(kBox, "box.yaml", ".")};
+  const double static_penetration = kBoxMass * kG / (4 * kK);
+  /** Box with its contact points `height` above ground (negative: penetrating), moving at vx. */
+  SimTK::State state(double height, double vx) const {
+    SimTK::State s = model.defaultState();
+    model.setPose(s, {{"y", 0.05 + height}});
+    model.getCoordinate("x").setAngularVelocity(model.getMatter(), s, vx);
+    return s;
+  }
+  double x(const SimTK::State& s) const { return model.getCoordinate("x").angle(model.getMatter(), s); }
+  double vx(const SimTK::State& s) const { return model.getCoordinate("x").angularVelocity(model.getMatter(), s); }
+  double bottom(const SimTK::State& s) const { return model.getCoordinate("y").angle(model.getMatter(), s) - 0.05; }
+};
+
+TEST(GroundContact, DroppedBoxSettlesAtTheStaticPenetration) {
+  Box box;
+  SimTK::State s = box.state(0.02, 0.0);
+  EXPECT_EQ(box.model.getContact().getContactState(s).mode[0], ContactMode::Airborne);
+  SimTK::RungeKuttaMersonIntegrator integ(box.model.getSystem());
+  integ.setAccuracy(1e-6);
+  SimTK::TimeStepper ts(box.model.getSystem(), integ);
+  ts.initialize(s);
+  ts.stepTo(1.5);
+  const SimTK::State& end = integ.getState();
+  EXPECT_NEAR(-box.bottom(end), box.static_penetration, 1e-3 * box.static_penetration);  // mg/(4k)
+  EXPECT_NEAR(box.x(end), 0.0, 1e-9);
+  box.model.getSystem().realize(end, SimTK::Stage::Acceleration);
+  double fy = 0;
+  for (const auto& o : box.model.getContact().getOutputs(end)) {
+    EXPECT_EQ(o.mode, ContactMode::Stick);
+    fy += o.normal_force_N;
+  }
+  EXPECT_NEAR(fy, kBoxMass * kG, 1e-3 * kBoxMass * kG);
+}
+
+TEST(GroundContact, RealizingNeverWritesTheStoredMode) {
+  // A realization (as on a trial step) computes the transition but leaves the State's variable alone.
+  Box box;
+  const GroundContactForce& contact = box.model.getContact();
+  SimTK::State s = box.state(-0.001, 0.0);
+  GroundContactState airborne = contact.getContactState(s);
+  EXPECT_EQ(airborne.mode[0], ContactMode::Stick);  // setPose reset it to the pose
+  for (ContactMode& m : airborne.mode) m = ContactMode::Airborne;
+  contact.setContactState(s, airborne);
+  box.model.getSystem().realize(s, SimTK::Stage::Acceleration);
+  EXPECT_EQ(contact.getOutputs(s, 0).mode, ContactMode::Stick);        // touchdown acts at once
+  EXPECT_NEAR(contact.getOutputs(s, 0).normal_force_N, kK * 0.001, 1e-9);
+  EXPECT_EQ(contact.getContactState(s).mode[0], ContactMode::Airborne);  // stored value unchanged
+  EXPECT_THROW(contact.getPointIndex("heel"), std::out_of_range);
+}
+
+/** Slides the box from 1 m/s; returns the final state and samples v at 0.03 and 0.09 s. */
+SimTK::State slide(const Box& box, SimTK::Integrator& integ, double* v1 = nullptr, double* v2 = nullptr,
+                   ContactMode* midMode = nullptr) {
+  SimTK::TimeStepper ts(box.model.getSystem(), integ);
+  ts.initialize(box.state(-box.static_penetration, 1.0));
+  ts.stepTo(0.03);
+  if (v1) *v1 = box.vx(integ.getState());
+  ts.stepTo(0.09);
+  if (v2) *v2 = box.vx(integ.getState());
+  if (midMode) *midMode = box.model.getContact().getContactState(integ.getState()).mode[2];
+  ts.stepTo(0.4);
+  return integ.getState();
+}
+
+TEST(GroundContact, SlidingBoxDeceleratesAtMuSlideTimesGAndSticks) {
+  Box box;
+  SimTK::RungeKuttaMersonIntegrator integ(box.model.getSystem());
+  integ.setAccuracy(1e-5);
+  double v1 = 0, v2 = 0;
+  ContactMode mid = ContactMode::Airborne;
+  const SimTK::State end = slide(box, integ, &v1, &v2, &mid);
+  EXPECT_EQ(mid, ContactMode::Slide);
+  EXPECT_NEAR((v2 - v1) / 0.06, -kMuSlide * kG, 0.01 * kMuSlide * kG);
+  EXPECT_NEAR(box.x(end), 1.0 / (2 * kMuSlide * kG), 3e-3);  // v0²/(2 μ g)
+  // Stuck: below the re-stick speed. The stick spring's damping k·|Δ|/v_max vanishes at the anchor, so a
+  // sub-millimetre oscillation (±0.4 mm, ±6 mm/s here) decays only slowly: a property of the GH2010 law.
+  EXPECT_LT(std::abs(box.vx(end)), 0.01);
+  for (ContactMode m : box.model.getContact().getContactState(end).mode) EXPECT_EQ(m, ContactMode::Stick);
+}
+
+TEST(GroundContact, ContactStateSurvivesALooseIntegratorDeterministically) {
+  Box box;
+  SimTK::State runs[2];
+  for (SimTK::State& r : runs) {
+    SimTK::SemiExplicitEuler2Integrator integ(box.model.getSystem());
+    integ.setAccuracy(1e-2);
+    r = slide(box, integ);
+    EXPECT_GT(integ.getNumStepsAttempted(), integ.getNumStepsTaken());  // some steps were rejected
+  }
+  for (int i = 0; i < runs[0].getNY(); ++i) EXPECT_EQ(runs[0].getY()[i], runs[1].getY()[i]) << i;
+  const GroundContactState& a = box.model.getContact().getContactState(runs[0]);
+  const GroundContactState& b = box.model.getContact().getContactState(runs[1]);
+  EXPECT_EQ(a.mode, b.mode);
+  for (std::size_t i = 0; i < a.anchor_m.size(); ++i) EXPECT_EQ(a.anchor_m[i], b.anchor_m[i]);
+  EXPECT_NEAR(box.x(runs[0]), 1.0 / (2 * kMuSlide * kG), 5e-3);
+}
+
+}  // namespace
+}  // namespace bioloco
