@@ -15,7 +15,7 @@ const char* kHelp =
     "\n"
     "Simulates the model driven by the reflex controller from the controller file's initial state.\n"
     "  --duration S          simulated time (default 10)\n"
-    "  --integrator NAME     rkm (default) | rk3 | see2 | fixed_rk2 | fixed_see\n"
+    "  --integrator NAME     rkm (default) | rk3 | see2 | cpodes | fixed_rk2 | fixed_see\n"
     "  --accuracy A          error-controlled integrators (default 1e-3)\n"
     "  --fixed-step S        fixed-step integrators (default 1/2400)\n"
     "  --record-interval S   time-series sample interval (default 0.01; 0 = summary only)\n"
@@ -68,7 +68,7 @@ int runSimulate(int argc, char** argv) {
   o.duration_s = cl.getDouble("--duration", o.duration_s);
   if (!(o.duration_s > 0)) throw InputError("--duration must be > 0");
   if (cl.has("--integrator") && !parseIntegratorKind(cl.get("--integrator", ""), &o.integrator))
-    throw InputError("--integrator: unknown '" + cl.get("--integrator", "") + "' (rkm, rk3, see2, fixed_rk2, fixed_see)");
+    throw InputError("--integrator: unknown '" + cl.get("--integrator", "") + "' (rkm, rk3, see2, cpodes, fixed_rk2, fixed_see)");
   o.accuracy = cl.getDouble("--accuracy", o.accuracy);
   o.fixed_step_s = cl.getDouble("--fixed-step", o.fixed_step_s);
   o.record_interval_s = cl.getDouble("--record-interval", o.record_interval_s);

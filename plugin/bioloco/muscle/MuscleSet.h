@@ -1,7 +1,7 @@
 #pragma once
 /** @file
  * A muscle set: the element-law constants and options shared by all MTUs, the metabolic model options, and
- * the parameters of each MTU type, as loaded from a muscle-set YAML file (format in docs/muscle_set_format.md,
+ * the parameters of each MTU type, as loaded from a muscle-set YAML file (format in docs/muscle_model.md and the commented
  * shipped example `models/muscles/gh2010.yaml`).
  */
 #include <string>

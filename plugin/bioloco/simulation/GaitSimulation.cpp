@@ -20,6 +20,9 @@ std::unique_ptr<SimTK::Integrator> makeIntegrator(const SimulationOptions& o, co
     case IntegratorKind::RungeKuttaMerson: integ = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(sys); break;
     case IntegratorKind::RungeKutta3: integ = std::make_unique<SimTK::RungeKutta3Integrator>(sys); break;
     case IntegratorKind::SemiExplicitEuler2: integ = std::make_unique<SimTK::SemiExplicitEuler2Integrator>(sys); break;
+    case IntegratorKind::CPodesBdf:
+      integ = std::make_unique<SimTK::CPodesIntegrator>(sys, SimTK::CPodes::BDF, SimTK::CPodes::Newton);
+      break;
     case IntegratorKind::FixedRungeKutta2: integ = std::make_unique<SimTK::RungeKutta2Integrator>(sys); break;
     case IntegratorKind::FixedSemiExplicitEuler:
       integ = std::make_unique<SimTK::SemiExplicitEulerIntegrator>(sys, o.fixed_step_s);
@@ -46,6 +49,7 @@ bool parseIntegratorKind(const std::string& n, IntegratorKind* out) {
   if (n == "rkm") *out = IntegratorKind::RungeKuttaMerson;
   else if (n == "rk3") *out = IntegratorKind::RungeKutta3;
   else if (n == "see2") *out = IntegratorKind::SemiExplicitEuler2;
+  else if (n == "cpodes") *out = IntegratorKind::CPodesBdf;
   else if (n == "fixed_rk2") *out = IntegratorKind::FixedRungeKutta2;
   else if (n == "fixed_see") *out = IntegratorKind::FixedSemiExplicitEuler;
   else return false;
@@ -57,6 +61,7 @@ std::string toString(IntegratorKind k) {
     case IntegratorKind::RungeKuttaMerson: return "rkm";
     case IntegratorKind::RungeKutta3: return "rk3";
     case IntegratorKind::SemiExplicitEuler2: return "see2";
+    case IntegratorKind::CPodesBdf: return "cpodes";
     case IntegratorKind::FixedRungeKutta2: return "fixed_rk2";
     case IntegratorKind::FixedSemiExplicitEuler: return "fixed_see";
   }
@@ -157,7 +162,8 @@ State GaitSimulation::makeInitialState() const {
   if (!cy) throw InputError(model_->getDescription().file + ": the walker needs a 'pelvis_ty' coordinate");
   const double ground = model_->getDescription().contact ? model_->getDescription().contact->ground_height_m : 0.0;
   const double current = model_->getCoordinate(ty).angle(matter, s);  // translational: value in m
-  model_->getCoordinate(ty).setAngle(matter, s, current + ground - lowest);
+  // 1 mm below the surface, so the supporting foot starts in contact (sensed and loaded) rather than grazing it.
+  model_->getCoordinate(ty).setAngle(matter, s, current + ground - lowest - 1e-3);
   // Forward velocity of every body.
   if (const auto* cx = model_->getDescription().findCoordinate("pelvis_tx")) {
     (void)cx;

@@ -25,8 +25,8 @@ struct GaitInitialState {
 GaitInitialState loadGaitInitialState(const std::string& controller_path);
 
 /** Simbody integrator choices. */
-enum class IntegratorKind { RungeKuttaMerson, RungeKutta3, SemiExplicitEuler2, FixedRungeKutta2, FixedSemiExplicitEuler };
-bool parseIntegratorKind(const std::string& name, IntegratorKind* out);  ///< rkm | rk3 | see2 | fixed_rk2 | fixed_see
+enum class IntegratorKind { RungeKuttaMerson, RungeKutta3, SemiExplicitEuler2, CPodesBdf, FixedRungeKutta2, FixedSemiExplicitEuler };
+bool parseIntegratorKind(const std::string& name, IntegratorKind* out);  ///< rkm | rk3 | see2 | cpodes | fixed_rk2 | fixed_see
 std::string toString(IntegratorKind k);
 
 /** Options (Ceres style); defaults chosen from docs/benchmarks.md. */
