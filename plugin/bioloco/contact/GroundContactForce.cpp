@@ -1,4 +1,5 @@
 #include "bioloco/contact/GroundContactForce.h"
+#include "bioloco/model/StateValue.h"
 
 #include <stdexcept>
 
@@ -37,16 +38,16 @@ class GroundContactForce::Impl : public SimTK::Force::Custom::Implementation {
   }
 
   const GroundContactState& contactState(const State& s) const {
-    return Value<GroundContactState>::downcast(forces_.getDiscreteVariable(s, dv_)).get();
+    return stateValue<GroundContactState>(forces_.getDiscreteVariable(s, dv_));
   }
 
   /** The law at this state, starting from the stored modes; also fills the update value. */
   const std::vector<GroundContactPointOutputs>& outputs(const State& s) const {
     if (forces_.isCacheValueRealized(s, cache_)) {
       writeUpdate(s);
-      return Value<std::vector<GroundContactPointOutputs>>::downcast(forces_.getCacheEntry(s, cache_)).get();
+      return stateValue<std::vector<GroundContactPointOutputs>>(forces_.getCacheEntry(s, cache_));
     }
-    auto& out = Value<std::vector<GroundContactPointOutputs>>::updDowncast(forces_.updCacheEntry(s, cache_)).upd();
+    auto& out = updStateValue<std::vector<GroundContactPointOutputs>>(forces_.updCacheEntry(s, cache_));
     const GroundContactState& m0 = contactState(s);
     out.resize(points_.size());
     for (std::size_t i = 0; i < points_.size(); ++i) {
@@ -92,8 +93,8 @@ class GroundContactForce::Impl : public SimTK::Force::Custom::Implementation {
   /** Update value = the modes after this state's transitions (swapped in at the next step's start). */
   void writeUpdate(const State& s) const {
     if (forces_.isDiscreteVarUpdateValueRealized(s, dv_)) return;
-    const auto& out = Value<std::vector<GroundContactPointOutputs>>::downcast(forces_.getCacheEntry(s, cache_)).get();
-    GroundContactState& u = Value<GroundContactState>::updDowncast(forces_.updDiscreteVarUpdateValue(s, dv_)).upd();
+    const auto& out = stateValue<std::vector<GroundContactPointOutputs>>(forces_.getCacheEntry(s, cache_));
+    GroundContactState& u = updStateValue<GroundContactState>(forces_.updDiscreteVarUpdateValue(s, dv_));
     u.mode.resize(out.size());
     u.anchor_m.resize(out.size());
     for (std::size_t i = 0; i < out.size(); ++i) {
@@ -160,7 +161,7 @@ void GroundContactForce::setContactState(State& s, const GroundContactState& v) 
   if (v.mode.size() != impl().points_.size() || v.anchor_m.size() != impl().points_.size())
     throw std::invalid_argument("GroundContactForce::setContactState: expected " +
                                 std::to_string(impl().points_.size()) + " points");
-  Value<GroundContactState>::updDowncast(impl().forces_.updDiscreteVariable(s, impl().dv_)).upd() = v;
+  updStateValue<GroundContactState>(impl().forces_.updDiscreteVariable(s, impl().dv_)) = v;
 }
 void GroundContactForce::resetContactState(State& s) const {
   GroundContactState v;

@@ -1,4 +1,5 @@
 #include "bioloco/control/ReflexController.h"
+#include "bioloco/model/StateValue.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,13 +12,18 @@ using SimTK::State;
 
 namespace {
 
-// Signal layout of the delay line: per leg kLegSignals values, then the global ones.
-constexpr int kForce = 0;     // + MuscleType: F_MTU/F0
-constexpr int kLength = 8;    // + MuscleType: l_CE/l_opt
-constexpr int kKneeFlex = 16, kKneeFlexRate = 17, kHipFlex = 18, kHipFlexRate = 19, kContact = 20, kDtilde = 21;
-constexpr int kLegSignals = 22;
-constexpr int kTrunk = 2 * kLegSignals, kTrunkRate = kTrunk + 1, kComVelocity = kTrunk + 2;
-constexpr int kNumSignals = kComVelocity + 1;
+// Signals are kept in one delay line per delay group, each just long enough for its delay, because the
+// controller state is copied at every realization (docs/benchmarks.md). Slots per group:
+enum Group { kHipGroup = 0, kKneeGroup, kAnkleGroup, kContactGroup, kNumGroups };
+// hip (5 ms): per leg F_HAM, F_GLU, l_HFL, l_HAM, hip flexion, its rate, d̃; then Θ, Θ̇, COM velocity
+constexpr int kHamF = 0, kGluF = 1, kHflL = 2, kHamL = 3, kHipFlex = 4, kHipFlexRate = 5, kDtilde = 6, kHipPerLeg = 7;
+constexpr int kTrunk = 2 * kHipPerLeg, kTrunkRate = kTrunk + 1, kComVelocity = kTrunk + 2, kHipSignals = kTrunk + 3;
+// knee (10 ms): per leg F_VAS, knee flexion, its rate
+constexpr int kVasF = 0, kKneeFlex = 1, kKneeFlexRate = 2, kKneePerLeg = 3;
+// ankle (20 ms): per leg F_SOL, F_GAS, l_TA
+constexpr int kSolF = 0, kGasF = 1, kTaL = 2, kAnklePerLeg = 3;
+// contact (10 ms): per leg 0/1
+constexpr int kGroupSize[kNumGroups] = {kHipSignals, 2 * kKneePerLeg, 2 * kAnklePerLeg, 2};
 
 inline double pos(double x) { return x > 0 ? x : 0; }
 inline double neg(double x) { return x < 0 ? x : 0; }
@@ -26,7 +32,7 @@ inline double neg(double x) { return x < 0 ? x : 0; }
 
 /** Controller state in the Simbody State. */
 struct ReflexControllerState {
-  DelayLine delays;
+  std::array<DelayLine, kNumGroups> delays;
   std::array<ReflexLegState, 2> legs;
 };
 
@@ -44,14 +50,8 @@ class ReflexController::Impl : public SimTK::Force::Custom::Implementation, publ
         if (channelMap_[ch] >= 0) throw std::invalid_argument("ReflexController: two MTUs share a channel");
         channelMap_[ch] = leg * kNumMuscleTypes + i;
       }
-    const double maxDelay = std::max({p_.delay_hip_s, p_.delay_knee_s, p_.delay_ankle_s, p_.delay_contact_s});
-    proto_.delays = DelayLine(kNumSignals, 1.0 / p_.sample_rate_Hz, maxDelay + 0.01);
-    for (int i = 0; i < kNumMuscleTypes; ++i) {
-      const auto m = static_cast<MuscleType>(i);
-      muscleDelay_[i] = (m == MuscleType::VAS) ? p_.delay_knee_s
-                        : (m == MuscleType::GAS || m == MuscleType::SOL || m == MuscleType::TA) ? p_.delay_ankle_s
-                                                                                               : p_.delay_hip_s;
-    }
+    delay_ = {p_.delay_hip_s, p_.delay_knee_s, p_.delay_ankle_s, p_.delay_contact_s};
+    for (int g = 0; g < kNumGroups; ++g) proto_.delays[g] = DelayLine(kGroupSize[g], 1.0 / p_.sample_rate_Hz, delay_[g]);
   }
 
   // ---- Simbody hooks ----
@@ -70,14 +70,15 @@ class ReflexController::Impl : public SimTK::Force::Custom::Implementation, publ
   /** Computes the update of the discrete state from this (possibly accepted) state. */
   void realizeAcceleration(const State& s) const override {
     const ReflexControllerState& cur = current(s);
-    if (s.getTime() < cur.delays.lastTime()) return;  // an interpolated state inside the last step
-    auto& upd = SimTK::Value<ReflexControllerState>::updDowncast(forces_.updDiscreteVarUpdateValue(s, dv_)).upd();
+    if (s.getTime() < cur.delays[kHipGroup].lastTime()) return;  // an interpolated state inside the last step
+    auto& upd = updStateValue<ReflexControllerState>(forces_.updDiscreteVarUpdateValue(s, dv_));
     upd = cur;
-    std::array<double, kNumSignals> x;
-    sense(s, x.data());
-    const long long before = upd.delays.lastTick();
-    upd.delays.append(s.getTime(), x.data());
-    for (long long k = before + 1; k <= upd.delays.lastTick(); ++k) step(upd, k * upd.delays.sampleInterval());
+    Signals x;
+    sense(s, x);
+    const long long before = upd.delays[kHipGroup].lastTick();
+    for (int g = 0; g < kNumGroups; ++g) upd.delays[g].append(s.getTime(), x[g].data());
+    const double dt = upd.delays[kHipGroup].sampleInterval();
+    for (long long k = before + 1; k <= upd.delays[kHipGroup].lastTick(); ++k) step(upd, k * dt);
     forces_.markDiscreteVarUpdateValueRealized(s, dv_);
   }
 
@@ -107,40 +108,54 @@ class ReflexController::Impl : public SimTK::Force::Custom::Implementation, publ
         return true;
     return false;
   }
-  void sense(const State& s, double* x) const {
+  using Signals = std::array<std::array<double, kHipSignals>, kNumGroups>;
+  void sense(const State& s, Signals& x) const {
+    using M = MuscleType;
     for (int leg = 0; leg < 2; ++leg) {
       const ReflexLegWiring& L = w_.legs[leg];
-      double* y = x + leg * kLegSignals;
-      for (int i = 0; i < kNumMuscleTypes; ++i) {
-        const MusculotendonOutputs& o = L.mtus[i]->getOutputs(s);
-        y[kForce + i] = o.kin.tendon_force_N / L.mtus[i]->getParameters().max_isometric_force_N;
-        y[kLength + i] = o.kin.normalized_fiber_length;
-      }
+      auto F = [&](M m) {
+        return L.mtus[int(m)]->getOutputs(s).kin.tendon_force_N / L.mtus[int(m)]->getParameters().max_isometric_force_N;
+      };
+      auto l = [&](M m) { return L.mtus[int(m)]->getOutputs(s).kin.normalized_fiber_length; };
+      double* h = &x[kHipGroup][leg * kHipPerLeg];
+      h[kHamF] = F(M::HAM);
+      h[kGluF] = F(M::GLU);
+      h[kHflL] = l(M::HFL);
+      h[kHamL] = l(M::HAM);
       // Clinical flexion angles from GH2010 inner angles: θ = π − φ.
-      y[kKneeFlex] = SimTK::Pi - L.knee.angle(matter_, s);
-      y[kKneeFlexRate] = -L.knee.angularVelocity(matter_, s);
-      y[kHipFlex] = SimTK::Pi - L.hip.angle(matter_, s);
-      y[kHipFlexRate] = -L.hip.angularVelocity(matter_, s);
-      y[kContact] = contact(s, leg) ? 1.0 : 0.0;
-      y[kDtilde] = dTilde(s, leg);
+      h[kHipFlex] = SimTK::Pi - L.hip.angle(matter_, s);
+      h[kHipFlexRate] = -L.hip.angularVelocity(matter_, s);
+      h[kDtilde] = dTilde(s, leg);
+      double* k = &x[kKneeGroup][leg * kKneePerLeg];
+      k[kVasF] = F(M::VAS);
+      k[kKneeFlex] = SimTK::Pi - L.knee.angle(matter_, s);
+      k[kKneeFlexRate] = -L.knee.angularVelocity(matter_, s);
+      double* a = &x[kAnkleGroup][leg * kAnklePerLeg];
+      a[kSolF] = F(M::SOL);
+      a[kGasF] = F(M::GAS);
+      a[kTaL] = l(M::TA);
+      x[kContactGroup][leg] = contact(s, leg) ? 1.0 : 0.0;
     }
-    x[kTrunk] = trunkLean(s, &x[kTrunkRate]);
-    x[kComVelocity] = matter_.calcSystemMassCenterVelocityInGround(s)[0];
+    x[kHipGroup][kTrunk] = trunkLean(s, &x[kHipGroup][kTrunkRate]);
+    x[kHipGroup][kComVelocity] = matter_.calcSystemMassCenterVelocityInGround(s)[0];
+  }
+  /** Value of a slot of a group at time t − that group's delay. */
+  double delayed(const ReflexControllerState& cs, int group, int slot, double t) const {
+    return cs.delays[group].sample(slot, t - delay_[group]);
   }
 
   // ---- Phase machine, one tick at time t ----
   void step(ReflexControllerState& cs, double t) const {
-    const DelayLine& d = cs.delays;
     for (int leg = 0; leg < 2; ++leg) {
       ReflexLegState& me = cs.legs[leg];
       const ReflexLegState& other = cs.legs[1 - leg];
-      const bool c = d.sample(leg * kLegSignals + kContact, t - p_.delay_contact_s) > 0.5;
-      const double dt = d.sample(leg * kLegSignals + kDtilde, t);
+      const bool c = delayed(cs, kContactGroup, leg, t) > 0.5;
+      const double dt = cs.delays[kHipGroup].sample(leg * kHipPerLeg + kDtilde, t);  // undelayed, at the tick
       if (isStance(me.phase)) {
         if (!c) {
           me.phase = GaitPhase::Swing;
           me.phase_start_time_s = t;
-          me.theta_lto_rad = d.sample(kTrunk, t - p_.delay_hip_s);
+          me.theta_lto_rad = delayed(cs, kHipGroup, kTrunk, t);
         } else if (me.phase == GaitPhase::Stance &&
                    (dt > p_.d_SI || (isStance(other.phase) && other.phase_start_time_s > me.phase_start_time_s))) {
           me.phase = GaitPhase::SwingInitiation;
@@ -158,13 +173,13 @@ class ReflexController::Impl : public SimTK::Force::Custom::Implementation, publ
 
   // ---- Excitations ----
   const ReflexControllerState& current(const State& s) const {
-    return SimTK::Value<ReflexControllerState>::downcast(forces_.getDiscreteVariable(s, dv_)).get();
+    return stateValue<ReflexControllerState>(forces_.getDiscreteVariable(s, dv_));
   }
   const std::array<double, 2 * kNumMuscleTypes>& excitations(const State& s) const {
     using Arr = std::array<double, 2 * kNumMuscleTypes>;
     if (forces_.isCacheValueRealized(s, uCache_))
-      return SimTK::Value<Arr>::downcast(forces_.getCacheEntry(s, uCache_)).get();
-    Arr& u = SimTK::Value<Arr>::updDowncast(forces_.updCacheEntry(s, uCache_)).upd();
+      return stateValue<Arr>(forces_.getCacheEntry(s, uCache_));
+    Arr& u = updStateValue<Arr>(forces_.updCacheEntry(s, uCache_));
     const ReflexControllerState& cs = current(s);
     const double t = s.getTime();
     for (int leg = 0; leg < 2; ++leg) legExcitations(cs, leg, t, &u[leg * kNumMuscleTypes]);
@@ -173,26 +188,23 @@ class ReflexController::Impl : public SimTK::Force::Custom::Implementation, publ
   }
 
   void legExcitations(const ReflexControllerState& cs, int leg, double t, double* u) const {
-    const DelayLine& d = cs.delays;
-    const int o = leg * kLegSignals;
-    auto F = [&](MuscleType m) { return d.sample(o + kForce + int(m), t - muscleDelay_[int(m)]); };
-    auto Lt = [&](MuscleType m) { return d.sample(o + kLength + int(m), t - muscleDelay_[int(m)]); };
+    const int h = leg * kHipPerLeg, k = leg * kKneePerLeg, an = leg * kAnklePerLeg;
     auto at = [&](MuscleType m) -> double& { return u[int(m)]; };
     using M = MuscleType;
     const ReflexLegState& me = cs.legs[leg];
     const ReflexLegState& other = cs.legs[1 - leg];
-    const double Theta = d.sample(kTrunk, t - p_.delay_hip_s);
-    const double ThetaRate = d.sample(kTrunkRate, t - p_.delay_hip_s);
+    const double Theta = delayed(cs, kHipGroup, kTrunk, t);
+    const double ThetaRate = delayed(cs, kHipGroup, kTrunkRate, t);
 
     if (isStance(me.phase)) {
       for (int i = 0; i < kNumMuscleTypes; ++i) u[i] = p_.p[i];
-      const double fSol = F(M::SOL);
+      const double fSol = delayed(cs, kAnkleGroup, an + kSolF, t);
       at(M::SOL) += p_.G_SOL * fSol;
-      at(M::TA) += p_.G_TA * pos(Lt(M::TA) - p_.H_TA) - p_.G_SOL_TA * fSol;
-      at(M::GAS) += p_.G_GAS * F(M::GAS);
-      at(M::VAS) += p_.G_VAS * F(M::VAS);
-      const double knee = d.sample(o + kKneeFlex, t - p_.delay_knee_s);
-      const double kneeRate = d.sample(o + kKneeFlexRate, t - p_.delay_knee_s);
+      at(M::TA) += p_.G_TA * pos(delayed(cs, kAnkleGroup, an + kTaL, t) - p_.H_TA) - p_.G_SOL_TA * fSol;
+      at(M::GAS) += p_.G_GAS * delayed(cs, kAnkleGroup, an + kGasF, t);
+      at(M::VAS) += p_.G_VAS * delayed(cs, kKneeGroup, k + kVasF, t);
+      const double knee = delayed(cs, kKneeGroup, k + kKneeFlex, t);
+      const double kneeRate = delayed(cs, kKneeGroup, k + kKneeFlexRate, t);
       if (kneeRate < 0) at(M::VAS) += p_.k_theta * neg(knee - p_.theta_k_off_rad);
       const bool lead = !isStance(other.phase) || me.phase_start_time_s >= other.phase_start_time_s;
       if (lead) {
@@ -210,10 +222,11 @@ class ReflexController::Impl : public SimTK::Force::Custom::Implementation, publ
       return;
     }
     for (int i = 0; i < kNumMuscleTypes; ++i) u[i] = p_.q[i];
-    at(M::TA) += p_.G_TA_swing * pos(Lt(M::TA) - p_.H_TA_swing);
-    at(M::HAM) += p_.G_HAM * F(M::HAM);
-    const double gluSwing = p_.G_GLU * F(M::GLU);
-    const double hflSwing = p_.G_HFL * pos(Lt(M::HFL) - p_.H_HFL) - p_.G_HAM_HFL * pos(Lt(M::HAM) - p_.H_HAM) +
+    at(M::TA) += p_.G_TA_swing * pos(delayed(cs, kAnkleGroup, an + kTaL, t) - p_.H_TA_swing);
+    at(M::HAM) += p_.G_HAM * delayed(cs, kHipGroup, h + kHamF, t);
+    const double gluSwing = p_.G_GLU * delayed(cs, kHipGroup, h + kGluF, t);
+    const double hflSwing = p_.G_HFL * pos(delayed(cs, kHipGroup, h + kHflL, t) - p_.H_HFL) -
+                            p_.G_HAM_HFL * pos(delayed(cs, kHipGroup, h + kHamL, t) - p_.H_HAM) +
                             p_.k_Theta * (me.theta_lto_rad - p_.trunk_HFL.target_rad);
     if (me.phase != GaitPhase::StancePreparation) {
       at(M::GLU) += gluSwing;
@@ -221,17 +234,17 @@ class ReflexController::Impl : public SimTK::Force::Custom::Implementation, publ
       return;
     }
     // Stance preparation: hip PD toward the SIMBICON target, knee PD toward its target.
-    double hip = d.sample(o + kHipFlex, t - p_.delay_hip_s);
-    double hipRate = d.sample(o + kHipFlexRate, t - p_.delay_hip_s);
+    double hip = delayed(cs, kHipGroup, h + kHipFlex, t);
+    double hipRate = delayed(cs, kHipGroup, h + kHipFlexRate, t);
     if (p_.hip_target_global) hip -= Theta, hipRate -= ThetaRate;
-    const double dist = d.sample((1 - leg) * kLegSignals + kDtilde, t - p_.delay_hip_s) * w_.leg_length_m;
-    const double vel = d.sample(kComVelocity, t - p_.delay_hip_s);
+    const double dist = delayed(cs, kHipGroup, (1 - leg) * kHipPerLeg + kDtilde, t) * w_.leg_length_m;
+    const double vel = delayed(cs, kHipGroup, kComVelocity, t);
     const double target = p_.theta_h0_rad + p_.c_d * dist + p_.c_v * vel;
     const double e = hip - target;
     const double glu = pos(p_.sp_GLU.K_per_rad * e + p_.sp_GLU.D_s_per_rad * hipRate);
     const double hfl = -neg(p_.sp_HFL.K_per_rad * e + p_.sp_HFL.D_s_per_rad * hipRate);
-    const double knee = d.sample(o + kKneeFlex, t - p_.delay_knee_s);
-    const double kneeRate = d.sample(o + kKneeFlexRate, t - p_.delay_knee_s);
+    const double knee = delayed(cs, kKneeGroup, k + kKneeFlex, t);
+    const double kneeRate = delayed(cs, kKneeGroup, k + kKneeFlexRate, t);
     const double vas = pos(p_.sp_VAS.K_per_rad * (knee - p_.sp_VAS.target_rad) + p_.sp_VAS.D_s_per_rad * kneeRate);
     at(M::GLU) += glu + (p_.sp_replaces ? 0.0 : gluSwing);
     at(M::HFL) += hfl + (p_.sp_replaces ? 0.0 : hflSwing);
@@ -247,17 +260,17 @@ class ReflexController::Impl : public SimTK::Force::Custom::Implementation, publ
     const SimTK::System& sys = forces_.getSystem();
     sys.realize(s, SimTK::Stage::Velocity);
     ReflexControllerState cs = proto_;
-    std::array<double, kNumSignals> x;
-    sense(s, x.data());
-    cs.delays.reset(s.getTime(), x.data());
-    const double Theta = x[kTrunk];
+    Signals x;
+    sense(s, x);
+    for (int g = 0; g < kNumGroups; ++g) cs.delays[g].reset(s.getTime(), x[g].data());
+    const double Theta = x[kHipGroup][kTrunk];
     for (int leg = 0; leg < 2; ++leg) {
-      const bool c = x[leg * kLegSignals + kContact] > 0.5;
+      const bool c = x[kContactGroup][leg] > 0.5;
       cs.legs[leg].phase = c ? GaitPhase::Stance : GaitPhase::Swing;
       cs.legs[leg].phase_start_time_s = s.getTime() - (leg == 0 ? 0.0 : 1e-3);  // a definite lead leg
       cs.legs[leg].theta_lto_rad = Theta;
     }
-    SimTK::Value<ReflexControllerState>::updDowncast(forces_.updDiscreteVariable(s, dv_)).upd() = cs;
+    updStateValue<ReflexControllerState>(forces_.updDiscreteVariable(s, dv_)) = cs;
   }
 
   const SimTK::GeneralForceSubsystem& forces_;
@@ -265,7 +278,7 @@ class ReflexController::Impl : public SimTK::Force::Custom::Implementation, publ
   ReflexControllerWiring w_;
   ReflexControllerParameters p_;
   ReflexControllerState proto_;
-  std::array<double, kNumMuscleTypes> muscleDelay_{};
+  std::array<double, kNumGroups> delay_{};
   std::vector<int> channelMap_;  // model channel → controller index
   mutable SimTK::DiscreteVariableIndex dv_;
   mutable SimTK::CacheEntryIndex uCache_;

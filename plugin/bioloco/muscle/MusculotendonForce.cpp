@@ -1,4 +1,5 @@
 #include "bioloco/muscle/MusculotendonForce.h"
+#include "bioloco/model/StateValue.h"
 
 #include <algorithm>
 
@@ -33,9 +34,15 @@ class MusculotendonForce::Impl : public SimTK::Force::Custom::Implementation {
     for (std::size_t j = 0; j < coords_.size(); ++j)
       coords_[j].applyTorque(matter_, s, o.joint_torques_Nm[j], mobilityForces);
     SimTK::Vector& zdot = forces_.updZDot(s);
-    zdot[z_] = (o.excitation - o.activation) / p_.activation_time_constant_s;
-    zdot[z_ + 1] = o.kin.fiber_velocity_mps / p_.optimal_fiber_length_m;
-    zdot[z_ + 2] = o.metabolic.total_W;
+    // Element access through Vector::operator[] is not inlined in the packaged Simbody; the subsystem's z
+    // block is contiguous, so write through a pointer.
+    double* zd = zdot.hasContiguousData() ? zdot.updContiguousScalarData() + z_ : nullptr;
+    const double rates[3] = {(o.excitation - o.activation) / p_.activation_time_constant_s,
+                             o.kin.fiber_velocity_mps / p_.optimal_fiber_length_m, o.metabolic.total_W};
+    for (int k = 0; k < 3; ++k) {
+      if (zd) zd[k] = rates[k];
+      else zdot[z_ + k] = rates[k];
+    }
   }
 
   SimTK::Real calcPotentialEnergy(const State&) const override { return 0; }
@@ -55,12 +62,14 @@ class MusculotendonForce::Impl : public SimTK::Force::Custom::Implementation {
 
   const MusculotendonOutputs& outputs(const State& s) const {
     if (forces_.isCacheValueRealized(s, cache_))
-      return SimTK::Value<MusculotendonOutputs>::downcast(forces_.getCacheEntry(s, cache_)).get();
-    MusculotendonOutputs& o = SimTK::Value<MusculotendonOutputs>::updDowncast(forces_.updCacheEntry(s, cache_)).upd();
-    const SimTK::Vector& z = forces_.getZ(s);
+      return stateValue<MusculotendonOutputs>(forces_.getCacheEntry(s, cache_));
+    MusculotendonOutputs& o = updStateValue<MusculotendonOutputs>(forces_.updCacheEntry(s, cache_));
+    const SimTK::Vector& zv = forces_.getZ(s);
+    const double z0 = zv.hasContiguousData() ? zv.getContiguousScalarData()[z_] : zv[z_];
+    const double z1 = zv.hasContiguousData() ? zv.getContiguousScalarData()[z_ + 1] : zv[z_ + 1];
     const double uRaw = ex_ ? ex_->getExcitation(s, channel_) : p_.min_excitation;
     o.excitation = std::isfinite(uRaw) ? std::clamp(uRaw, p_.min_excitation, 1.0) : p_.min_excitation;
-    o.activation = std::clamp(z[z_], p_.min_excitation, 1.0);
+    o.activation = std::clamp(z0, p_.min_excitation, 1.0);
     double l = p_.referenceLength(), v = 0;
     o.joint_torques_Nm.resize(coords_.size());
     o.moment_arms_m.resize(coords_.size());
@@ -71,7 +80,7 @@ class MusculotendonForce::Impl : public SimTK::Force::Custom::Implementation {
       o.moment_arms_m[j] = p_.joints[j].momentArm(phi);
     }
     o.mtu_velocity_mps = v;
-    o.kin = computeContraction(p_, c_, o.activation, z[z_ + 1], l);
+    o.kin = computeContraction(p_, c_, o.activation, z1, l);
     for (std::size_t j = 0; j < coords_.size(); ++j)
       o.joint_torques_Nm[j] = p_.joints[j].action_sign * o.moment_arms_m[j] * o.kin.tendon_force_N;
 
