@@ -27,11 +27,13 @@ class JointCoordinate {
 
   /** Inner angle φ (rad). Requires Stage::Model (q is state). */
   double angle(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s) const {
-    return offset_ + sign_ * matter.getMobilizedBody(mobod_).getOneQ(s, which_);
+    const SimTK::Vector& q = s.getQ();
+    return offset_ + sign_ * (q.hasContiguousData() ? q.getContiguousScalarData()[qIndex(matter, s)] : q[qIndex(matter, s)]);
   }
   /** dφ/dt (rad/s). */
   double angularVelocity(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s) const {
-    return sign_ * matter.getMobilizedBody(mobod_).getOneU(s, which_);
+    const SimTK::Vector& u = s.getU();
+    return sign_ * (u.hasContiguousData() ? u.getContiguousScalarData()[uIndex(matter, s)] : u[uIndex(matter, s)]);
   }
   /** Sets q so that φ = phi_rad. */
   void setAngle(const SimTK::SimbodyMatterSubsystem& matter, SimTK::State& s, double phi_rad) const {
@@ -43,7 +45,8 @@ class JointCoordinate {
   /** Adds a torque τ_φ (N·m, acting to increase φ) as the generalized force sign·τ_φ on the mobilizer. */
   void applyTorque(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s, double torque,
                    SimTK::Vector& mobilityForces) const {
-    matter.getMobilizedBody(mobod_).applyOneMobilityForce(s, which_, sign_ * torque, mobilityForces);
+    if (mobilityForces.hasContiguousData()) mobilityForces.updContiguousScalarData()[uIndex(matter, s)] += sign_ * torque;
+    else mobilityForces[uIndex(matter, s)] += sign_ * torque;
   }
 
  private:
@@ -52,6 +55,18 @@ class JointCoordinate {
   int which_ = 0;
   double offset_ = 0.0;
   double sign_ = 1.0;
+  // Global q and u indices of this coordinate, resolved on first use. They are fixed by the System's
+  // topology and Model stage (Pin, Slider, Planar, Universal, Gimbal mobilizers never renumber), and looking
+  // them up through the MobilizedBody handle costs a dynamic_cast per call in Simbody 3.7 (callgrind).
+  int qIndex(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s) const {
+    if (q_ < 0) q_ = matter.getMobilizedBody(mobod_).getFirstQIndex(s) + which_;
+    return q_;
+  }
+  int uIndex(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s) const {
+    if (u_ < 0) u_ = matter.getMobilizedBody(mobod_).getFirstUIndex(s) + which_;
+    return u_;
+  }
+  mutable int q_ = -1, u_ = -1;
 };
 
 }  // namespace bioloco
