@@ -24,15 +24,26 @@ const char* kHelp =
     "ground reaction forces, gait phase, per MTU u, a, F, lCE/lopt, vCE, metabolic rate) and, last,\n"
     "DIR/summary.yaml. Exit status: 0 ran (fallen or not), 1 unstable (NaN or integrator failure), 2 bad input.\n";
 
+/** A YAML double-quoted scalar. */
+std::string quoted(const std::string& text) {
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '"' || c == '\\') out += '\\', out += c;
+    else if (c == '\n') out += "\\n";
+    else out += c;
+  }
+  return out + "\"";
+}
+
 std::string yamlSummary(const SimulationSummary& s, const std::string& model, const std::string& controller,
                         const SimulationOptions& o) {
   std::ostringstream y;
   y.precision(10);
   y << "# bioloco simulate summary (written last: its presence means the run finished)\n"
-    << "model: " << model << "\ncontroller: " << controller << "\n"
+    << "model: " << quoted(model) << "\ncontroller: " << quoted(controller) << "\n"
     << "integrator: " << toString(o.integrator) << "\naccuracy: " << o.accuracy << "\n"
     << "status: " << s.status << "\n"
-    << "reason: \"" << s.reason << "\"\n"
+    << "reason: " << quoted(s.reason) << "\n"
     << "fell: " << (s.fell ? "true" : "false") << "\n"
     << "fall_time_s: " << s.fall_time_s << "\n"
     << "simulated_time_s: " << s.simulated_time_s << "\n"

@@ -102,6 +102,14 @@ GaitSimulation::GaitSimulation(const ModelDescription& model, const ReflexContro
 GaitSimulation::~GaitSimulation() = default;
 
 void GaitSimulation::build(const ModelDescription& desc, const ReflexControllerParameters& params) {
+  try {
+    wire(desc, params);
+  } catch (const std::out_of_range& e) {  // a name the controller needs is not in the model
+    throw InputError(desc.file + ": the reflex controller cannot be wired to this model: " + e.what());
+  }
+}
+
+void GaitSimulation::wire(const ModelDescription& desc, const ReflexControllerParameters& params) {
   model_ = std::make_unique<MusculoskeletalModel>(desc);
   if (desc.legs.size() != 2) throw InputError(desc.file + ": the reflex controller needs exactly 2 legs");
   ReflexControllerWiring w;
@@ -267,6 +275,7 @@ SimulationSummary GaitSimulation::run(const SimulationOptions& o, CsvTable* ts) 
   std::vector<double> rightTouchdowns;
   if (ts) ts->addRow(sampleRow(integ->getState()));
   const auto& desc = model_->getDescription();
+  State lastGood = integ->getState();  // the summary of an unstable run describes its last finite state
   for (int k = 1; k <= n; ++k) {
     const double t = std::min(k * chunk, o.duration_s);
     try {
@@ -291,6 +300,7 @@ SimulationSummary GaitSimulation::run(const SimulationOptions& o, CsvTable* ts) 
       }
       prev[leg] = ph;
     }
+    lastGood = s;
     if (ts) ts->addRow(sampleRow(s));
     // Fall detection.
     bool fell = model_->getCenterOfMass(s)[1] < o.fall_com_height_fraction * com0;
@@ -306,7 +316,7 @@ SimulationSummary GaitSimulation::run(const SimulationOptions& o, CsvTable* ts) 
       if (o.stop_on_fall) break;
     }
   }
-  const State& s = integ->getState();
+  const State& s = sum.status == "unstable" ? lastGood : integ->getState();
   sys.realize(s, SimTK::Stage::Velocity);
   sum.simulated_time_s = s.getTime();
   sum.distance_m = model_->getCenterOfMass(s)[0] - x0;

@@ -95,6 +95,7 @@ class GaitSimulation {
 
  private:
   void build(const ModelDescription& model, const ReflexControllerParameters& controller);
+  void wire(const ModelDescription& model, const ReflexControllerParameters& controller);
   std::vector<double> sampleRow(const SimTK::State& s) const;
 
   GaitInitialState initial_;

@@ -1,0 +1,138 @@
+// The walker simulation end to end: model + reflex controller + contact + integrator + summary and CLI.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "bioloco/io/InputError.h"
+#include "bioloco/simulation/GaitSimulation.h"
+
+namespace bioloco {
+namespace {
+
+std::string src(const std::string& rel) { return std::string(BIOLOCO_SOURCE_DIR) + "/" + rel; }
+std::string read(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+std::string tmpDir(const std::string& name) {
+  const std::string d = std::string(BIOLOCO_BINARY_DIR) + "/test_output/" + name;
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d;
+}
+
+TEST(GaitSimulation, ShippedWalkerStartsWalkingWithFiniteEnergetics) {
+  const GaitSimulation sim(src("models/gh2010_walker.yaml"), src("models/controllers/gh2010_walk.yaml"));
+  SimulationOptions o;
+  o.duration_s = 0.6;
+  o.integrator = IntegratorKind::SemiExplicitEuler2;
+  CsvTable ts(sim.timeSeriesColumns());
+  const SimulationSummary s = sim.run(o, &ts);
+  EXPECT_EQ(s.status, "ok") << s.reason;
+  EXPECT_NEAR(s.simulated_time_s, 0.6, 1e-9);
+  EXPECT_GT(s.distance_m, 0.5);            // it starts at 1.3 m/s
+  EXPECT_GE(s.steps, 1);                   // the swing leg touches down
+  EXPECT_GT(s.metabolic_energy_J, 0.0);
+  EXPECT_NEAR(s.basal_energy_J, 1.51 * 80 * 0.6, 1e-9);
+  EXPECT_GT(s.cost_of_transport_J_per_kg_m, 1.0);
+  EXPECT_LT(s.cost_of_transport_J_per_kg_m, 20.0);
+  EXPECT_EQ(ts.rows(), 61u);
+  // The time series carries the phases and the ground reaction forces: the stance foot bears weight.
+  double maxGrf = 0;
+  for (std::size_t i = 0; i < ts.rows(); ++i)
+    maxGrf = std::max({maxGrf, ts.at(i, ts.column("grf_r_y_N")), ts.at(i, ts.column("grf_l_y_N"))});
+  EXPECT_GT(maxGrf, 0.8 * 80 * 9.81);
+}
+
+TEST(GaitSimulation, SameRunTwiceGivesTheSameResult) {
+  const GaitSimulation a(src("models/gh2010_walker.yaml"), src("models/controllers/gh2010_walk.yaml"));
+  const GaitSimulation b(src("models/gh2010_walker.yaml"), src("models/controllers/gh2010_walk.yaml"));
+  SimulationOptions o;
+  o.duration_s = 0.3;
+  o.integrator = IntegratorKind::SemiExplicitEuler2;
+  const auto x = a.run(o), y = b.run(o);
+  EXPECT_EQ(x.distance_m, y.distance_m);
+  EXPECT_EQ(x.metabolic_energy_J, y.metabolic_energy_J);
+  EXPECT_EQ(x.integrator_steps, y.integrator_steps);
+}
+
+TEST(GaitSimulation, UnknownInitialCoordinateNamesFileAndKey) {
+  std::string text = read(src("models/controllers/gh2010_walk.yaml"));
+  text.replace(text.find("hip_l: 175"), 5, "hip_x");
+  const std::string path = tmpDir("bad_initial") + "/controller.yaml";
+  std::ofstream(path) << text;
+  try {
+    GaitSimulation(src("models/gh2010_walker.yaml"), path);
+    FAIL();
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("controller.yaml"), std::string::npos) << m;
+    EXPECT_NE(m.find("initial_state.joints_deg.hip_x"), std::string::npos) << m;
+    EXPECT_NE(m.find("hip_l"), std::string::npos) << m;  // lists the known coordinates
+  }
+}
+
+TEST(GaitSimulation, ModelWithoutAMuscleTheControllerNeedsIsAnInputError) {
+  std::string text = read(src("models/gh2010_walker.yaml"));
+  text.replace(text.find("set: muscles/gh2010.yaml"), 24, "set: " + src("models/muscles/gh2010.yaml"));
+  const auto pos = text.find("{suffix: _l, joints: {hip: hip_l, knee: knee_l, ankle: ankle_l}}");
+  ASSERT_NE(pos, std::string::npos);
+  text.replace(pos, 64, "{suffix: _l, joints: {hip: hip_l, knee: knee_l, ankle: ankle_l}, muscles: [SOL, TA]}");
+  const std::string path = tmpDir("missing_muscle") + "/model.yaml";
+  std::ofstream(path) << text;
+  try {
+    GaitSimulation(path, src("models/controllers/gh2010_walk.yaml"));
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("GLU_l"), std::string::npos) << e.what();
+  }
+}
+
+int runCli(const std::string& args) {
+  const std::string cmd = std::string(BIOLOCO_BINARY_DIR) + "/tools/bioloco " + args + " > /dev/null 2>&1";
+  const int rc = std::system(cmd.c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+TEST(SimulateCommand, WritesTimeSeriesThenSummary) {
+  const std::string out = tmpDir("cli_ok");
+  ASSERT_EQ(runCli("simulate " + src("models/gh2010_walker.yaml") + " --controller " +
+                   src("models/controllers/gh2010_walk.yaml") + " --duration 0.2 --integrator see2 --out " + out),
+            0);
+  const std::string summary = read(out + "/summary.yaml");
+  EXPECT_NE(summary.find("status: ok"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("real_time_factor:"), std::string::npos);
+  EXPECT_NE(read(out + "/timeseries.csv").find("SOL_r_u"), std::string::npos);
+}
+
+TEST(SimulateCommand, BadInputExitsWith2AndWritesNoSummary) {
+  const std::string out = tmpDir("cli_bad");
+  EXPECT_EQ(runCli("simulate " + src("models/gh2010_walker.yaml") + " --controller /nonexistent.yaml --out " + out), 2);
+  EXPECT_EQ(runCli("simulate " + src("models/gh2010_walker.yaml") + " --controller " +
+                   src("models/controllers/gh2010_walk.yaml") + " --integrator euler --out " + out),
+            2);
+  EXPECT_FALSE(std::filesystem::exists(out + "/summary.yaml"));
+}
+
+TEST(SimulateCommand, UnstableRunSaysSoAndExitsWith1) {
+  // The GH2010 contact with a 10x softer damping is too stiff for fixed-step semi-explicit Euler at 2400 Hz.
+  std::string text = read(src("models/gh2010_walker.yaml"));
+  text.replace(text.find("set: muscles/gh2010.yaml"), 24, "set: " + src("models/muscles/gh2010.yaml"));
+  text.replace(text.find("vertical_max_velocity_mps: 0.03"), 31, "vertical_max_velocity_mps: 0.3");
+  const std::string dir = tmpDir("cli_unstable");
+  std::ofstream(dir + "/model.yaml") << text;
+  EXPECT_EQ(runCli("simulate " + dir + "/model.yaml --controller " + src("models/controllers/gh2010_walk.yaml") +
+                   " --duration 1 --integrator fixed_see --out " + dir),
+            1);
+  const std::string summary = read(dir + "/summary.yaml");
+  EXPECT_NE(summary.find("status: unstable"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("integrator failure"), std::string::npos) << summary;
+}
+
+}  // namespace
+}  // namespace bioloco
