@@ -136,3 +136,23 @@ TEST(SimulateCommand, UnstableRunSaysSoAndExitsWith1) {
 
 }  // namespace
 }  // namespace bioloco
+
+namespace bioloco {
+namespace {
+
+// Regression: the shipped controller walks. 5 s, no fall, forward faster than 0.8 m/s.
+TEST(WalkerRegression, ShippedControllerWalksFiveSeconds) {
+  const GaitSimulation sim(src("models/gh2010_walker.yaml"), src("models/controllers/gh2010_walk_balance.yaml"));
+  SimulationOptions o;
+  o.duration_s = 5.0;
+  o.record_interval_s = 0;
+  const SimulationSummary s = sim.run(o);
+  EXPECT_EQ(s.status, "ok") << s.reason;
+  EXPECT_FALSE(s.fell);
+  EXPECT_NEAR(s.simulated_time_s, 5.0, 1e-9);
+  EXPECT_GT(s.mean_speed_mps, 0.8);
+  EXPECT_GE(s.steps, 6);
+}
+
+}  // namespace
+}  // namespace bioloco

@@ -15,7 +15,7 @@ const char* kHelp =
     "\n"
     "Simulates the model driven by the reflex controller from the controller file's initial state.\n"
     "  --duration S          simulated time (default 10)\n"
-    "  --integrator NAME     rkm (default) | rk3 | see2 | cpodes | fixed_rk2 | fixed_see\n"
+    "  --integrator NAME     see2 (default) | rkm | rk3 | cpodes | fixed_rk2 | fixed_see\n"
     "  --accuracy A          error-controlled integrators (default 1e-3)\n"
     "  --fixed-step S        fixed-step integrators (default 1/2400)\n"
     "  --record-interval S   time-series sample interval (default 0.01; 0 = summary only)\n"

@@ -32,7 +32,8 @@ std::string toString(IntegratorKind k);
 /** Options (Ceres style); defaults chosen from docs/benchmarks.md. */
 struct SimulationOptions {
   double duration_s = 10.0;
-  IntegratorKind integrator = IntegratorKind::RungeKuttaMerson;
+  /** SemiExplicitEuler2 at 1e-3: the fastest stable choice for the GH2010 walker (docs/benchmarks.md). */
+  IntegratorKind integrator = IntegratorKind::SemiExplicitEuler2;
   /** Relative accuracy of the error-controlled integrators. */
   double accuracy = 1e-3;
   /** Step of the fixed-step integrators (the paper: 1/2400 s). */

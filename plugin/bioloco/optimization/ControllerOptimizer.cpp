@@ -1,0 +1,557 @@
+#include "bioloco/optimization/ControllerOptimizer.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <memory>
+#include <sstream>
+#include <thread>
+
+#include "bioloco/io/AtomicFile.h"
+#include "bioloco/io/InputError.h"
+#include "bioloco/io/YamlNode.h"
+
+namespace bioloco {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+const char* kCheckpointFormat = "bioloco-optimizer-checkpoint/1";
+
+std::string resolve(const std::string& base_dir, const std::string& p) {
+  fs::path path(p);
+  if (path.is_relative() && !base_dir.empty()) path = fs::path(base_dir) / path;
+  return path.lexically_normal().string();
+}
+
+std::string g17(double x) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", x);
+  return buf;
+}
+
+std::string fmt(const char* format, double x) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, x);
+  return buf;
+}
+
+std::string duration(double s) {
+  if (!std::isfinite(s) || s < 0) return "?";
+  char buf[64];
+  const long t = static_cast<long>(s + 0.5);
+  if (t >= 3600) std::snprintf(buf, sizeof buf, "%ldh%02ldm", t / 3600, (t / 60) % 60);
+  else if (t >= 60) std::snprintf(buf, sizeof buf, "%ldm%02lds", t / 60, t % 60);
+  else std::snprintf(buf, sizeof buf, "%lds", t);
+  return buf;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+OptimizationScenario parse(const YamlNode& root, const std::string& base_dir) {
+  root.expectKeys({"format", "model", "controller", "free", "simulation", "objective", "cmaes"},
+                  {"name", "description"});
+  const YamlNode format = root["format"];
+  if (format.asString() != "bioloco-scenario/1")
+    throw format.error("unsupported format '" + format.asString() + "' (expected bioloco-scenario/1)");
+  OptimizationScenario s;
+  s.file = root.file();
+  s.name = root.getString("name", "");
+  s.model_path = resolve(base_dir, root.getString("model"));
+  s.controller_path = resolve(base_dir, root.getString("controller"));
+  if (!fs::exists(s.model_path)) throw root["model"].error("no such file: " + s.model_path);
+  if (!fs::exists(s.controller_path)) throw root["controller"].error("no such file: " + s.controller_path);
+  s.initial_controller = loadControllerSetup(s.controller_path);
+
+  const YamlNode sim = root["simulation"];
+  sim.expectKeys({"duration_s"}, {"integrator", "accuracy", "fixed_step_s", "check_interval_s"});
+  s.simulation.duration_s = sim.getDouble("duration_s", Range::positive());
+  if (sim.has("integrator")) {
+    const YamlNode in = sim["integrator"];
+    if (!parseIntegratorKind(in.asString(), &s.simulation.integrator))
+      throw in.error("unknown integrator '" + in.asString() + "' (rkm, rk3, see2, cpodes, fixed_rk2, fixed_see)");
+  }
+  s.simulation.accuracy = sim.getDouble("accuracy", s.simulation.accuracy, Range::positive());
+  s.simulation.fixed_step_s = sim.getDouble("fixed_step_s", s.simulation.fixed_step_s, Range::positive());
+  s.simulation.check_interval_s = sim.getDouble("check_interval_s", s.simulation.check_interval_s, Range::positive());
+  s.simulation.record_interval_s = 0;
+
+  const YamlNode ob = root["objective"];
+  ob.expectKeys({"target_speed_mps"}, {"w_speed", "w_fall", "w_effort", "w_M", "w_L", "w_cot", "failure_cost"});
+  GaitObjectiveWeights& w = s.objective;
+  w.target_speed_mps = ob.getDouble("target_speed_mps", Range::closed(-10, 10));
+  w.w_speed = ob.getDouble("w_speed", w.w_speed, Range::nonNegative());
+  w.w_fall = ob.getDouble("w_fall", w.w_fall, Range::nonNegative());
+  if (ob.has("w_effort")) {
+    const YamlNode we = ob["w_effort"];
+    w.w_effort = we.asString() == "paper" ? -1.0 : we.asDouble(Range::nonNegative());
+  }
+  w.w_M = ob.getDouble("w_M", w.w_M, Range::nonNegative());
+  w.w_L = ob.getDouble("w_L", w.w_L, Range::nonNegative());
+  w.w_cot = ob.getDouble("w_cot", w.w_cot, Range::nonNegative());
+  w.failure_cost = ob.getDouble("failure_cost", w.failure_cost, Range::positive());
+
+  const YamlNode cm = root["cmaes"];
+  cm.expectKeys({}, {"population_size", "max_generations", "seed", "sigma", "bounds"});
+  if (cm.has("population_size")) s.population_size = cm.getInt("population_size", Range::closed(2, 100000));
+  if (cm.has("max_generations")) s.max_generations = cm.getInt("max_generations", Range::closed(0, 1e9));
+  if (cm.has("seed")) s.seed = static_cast<std::uint64_t>(cm.getInt("seed", Range::closed(0, 2147483647)));
+  s.sigma = cm.getDouble("sigma", s.sigma, Range::positive());
+  if (cm.has("bounds"))
+    s.bounds_handling = cm.getChoice("bounds", {"piecewise_quadratic", "reflect"}) == "reflect"
+                            ? CmaEsBoundsHandling::kReflect
+                            : CmaEsBoundsHandling::kPiecewiseQuadratic;
+
+  const YamlNode fr = root["free"];
+  if (!fr.isSequence() || fr.size() == 0) throw fr.error("expected a non-empty list of free parameters");
+  for (std::size_t i = 0; i < fr.size(); ++i) {
+    const YamlNode e = fr[i];
+    e.expectKeys({"name", "step"}, {"lower", "upper"});
+    FreeParameter f;
+    f.name = e.getString("name");
+    ControllerParameterInfo info;
+    try {
+      info = ReflexControllerParameterSpace::info(s.initial_controller, f.name);
+    } catch (const InputError& err) {
+      throw e["name"].error(err.what());
+    }
+    for (const auto& other : s.free)
+      if (other.name == f.name) throw e["name"].error("parameter '" + f.name + "' is listed twice");
+    f.initial = ReflexControllerParameterSpace::get(s.initial_controller, f.name);
+    f.step = e.getDouble("step", Range::positive());
+    f.lower = e.getDouble("lower", info.min, Range::any());
+    f.upper = e.getDouble("upper", info.max, Range::any());
+    if (f.lower < info.min || f.upper > info.max)
+      throw e.error("bounds [" + g17(f.lower) + ", " + g17(f.upper) + "] leave the range the controller loader " +
+                    "accepts for " + f.name + ", [" + g17(info.min) + ", " + g17(info.max) + "]");
+    if (!(f.lower < f.upper)) throw e.error("lower must be < upper");
+    if (f.initial < f.lower || f.initial > f.upper)
+      throw e.error("the initial controller's value " + g17(f.initial) + " lies outside [" + g17(f.lower) + ", " +
+                    g17(f.upper) + "]");
+    s.free.push_back(f);
+  }
+  return s;
+}
+
+}  // namespace
+
+OptimizationScenario loadOptimizationScenario(const std::string& path) {
+  return parse(YamlNode::loadFile(path), fs::path(path).parent_path().string());
+}
+OptimizationScenario parseOptimizationScenario(const std::string& text, const std::string& source,
+                                               const std::string& base_dir) {
+  return parse(YamlNode::loadString(text, source), base_dir);
+}
+
+Eigen::VectorXd physicalParameters(const OptimizationScenario& s, const Eigen::VectorXd& x) {
+  Eigen::VectorXd p(x.size());
+  for (Eigen::Index i = 0; i < x.size(); ++i) {
+    const FreeParameter& f = s.free[i];
+    // Clamp away rounding at the bounds so the controller stays loadable.
+    p(i) = std::min(f.upper, std::max(f.lower, f.initial + f.step * x(i)));
+  }
+  return p;
+}
+
+ControllerSetup controllerAt(const OptimizationScenario& s, const Eigen::VectorXd& p) {
+  ControllerSetup c = s.initial_controller;
+  for (Eigen::Index i = 0; i < p.size(); ++i) ReflexControllerParameterSpace::set(c, s.free[i].name, p(i));
+  return c;
+}
+
+GaitObjectiveTerms evaluateController(const ModelDescription& model, const ControllerSetup& controller,
+                                      const SimulationOptions& options, const GaitObjective& objective) {
+  try {
+    const GaitSimulation sim(model, controller.parameters, controller.initial_state);
+    return objective.evaluate(sim.run(options));
+  } catch (const std::exception& e) {
+    return objective.failure("exception", e.what());
+  } catch (...) {
+    return objective.failure("exception", "unknown exception");
+  }
+}
+
+ControllerOptimizer::ControllerOptimizer(OptimizationScenario scenario, ControllerOptimizerOptions options)
+    : scenario_(std::move(scenario)), options_(std::move(options)) {
+  auto model = std::make_shared<const ModelDescription>(loadModelDescription(scenario_.model_path));
+  for (const auto& [joint, v] : scenario_.initial_controller.initial_state.joints_deg)
+    if (!model->findCoordinate(joint))
+      throw InputError(scenario_.controller_path + ": key 'initial_state.joints_deg." + joint +
+                       "': unknown coordinate in model " + scenario_.model_path);
+  auto objective = std::make_shared<const GaitObjective>(scenario_.objective, model->totalMass(),
+                                                         scenario_.simulation.duration_s);
+  const SimulationOptions sim = scenario_.simulation;
+  evaluation_ = [model, objective, sim](const Eigen::VectorXd&, const ControllerSetup& setup) {
+    const ModelDescription local = *model;  // no Simbody or model object is shared between threads
+    return evaluateController(local, setup, sim, *objective);
+  };
+}
+
+ControllerOptimizer::ControllerOptimizer(OptimizationScenario scenario, ControllerOptimizerOptions options,
+                                         ControllerEvaluation evaluation)
+    : scenario_(std::move(scenario)), options_(std::move(options)), evaluation_(std::move(evaluation)) {}
+
+void ControllerOptimizer::log(const std::string& line) const {
+  if (options_.log) options_.log(line);
+  else std::fprintf(stderr, "%s\n", line.c_str());
+}
+
+CmaEsOptions ControllerOptimizer::cmaesOptions() const {
+  CmaEsOptions o;
+  const int n = static_cast<int>(scenario_.free.size());
+  o.population_size = scenario_.population_size;
+  o.initial_sigma = scenario_.sigma;
+  o.seed = scenario_.seed;
+  o.bounds_handling = scenario_.bounds_handling;
+  o.max_generations = 0;  // the optimizer counts generations itself (a stop reason would land in checkpoints)
+  bool bounded = false;
+  Eigen::VectorXd lb(n), ub(n);
+  for (int i = 0; i < n; ++i) {
+    const FreeParameter& f = scenario_.free[i];
+    lb(i) = std::isfinite(f.lower) ? (f.lower - f.initial) / f.step : -kInf;
+    ub(i) = std::isfinite(f.upper) ? (f.upper - f.initial) / f.step : kInf;
+    bounded = bounded || std::isfinite(lb(i)) || std::isfinite(ub(i));
+  }
+  if (bounded) {
+    o.lower_bounds = lb;
+    o.upper_bounds = ub;
+  }
+  return o;
+}
+
+std::string ControllerOptimizer::fingerprint() const {
+  std::ostringstream f;
+  f << "lambda=" << scenario_.population_size << ";seed=" << scenario_.seed << ";sigma=" << g17(scenario_.sigma)
+    << ";bounds=" << static_cast<int>(scenario_.bounds_handling);
+  for (const auto& p : scenario_.free)
+    f << ";" << p.name << "@" << g17(p.initial) << "/" << g17(p.step) << "[" << g17(p.lower) << "," << g17(p.upper)
+      << "]";
+  return f.str();
+}
+
+namespace {
+
+struct Checkpoint {
+  std::string fingerprint;
+  int generation = 0;
+  std::int64_t evaluations = 0;
+  double wall_time_s = 0;
+  double best_cost = kInf;
+  int best_generation = 0;
+  Eigen::VectorXd best_x;
+  GaitObjectiveTerms best_terms;
+  std::vector<GenerationRecord> history;
+  std::string cmaes;
+};
+
+std::string writeCheckpoint(const Checkpoint& c) {
+  std::ostringstream o;
+  o << kCheckpointFormat << "\n";
+  o << "fingerprint " << c.fingerprint << "\n";
+  o << "generation " << c.generation << "\n";
+  o << "evaluations " << c.evaluations << "\n";
+  o << "wall_time_s " << g17(c.wall_time_s) << "\n";
+  o << "best_cost " << g17(c.best_cost) << "\n";
+  o << "best_generation " << c.best_generation << "\n";
+  o << "best_x " << c.best_x.size();
+  for (Eigen::Index i = 0; i < c.best_x.size(); ++i) o << " " << g17(c.best_x(i));
+  o << "\n";
+  const GaitObjectiveTerms& t = c.best_terms;
+  o << "best_terms " << g17(t.speed) << " " << g17(t.fall) << " " << g17(t.effort) << " " << g17(t.cot) << " "
+    << g17(t.cost) << " " << (t.failed ? 1 : 0) << " " << g17(t.mean_speed_mps) << " " << g17(t.simulated_time_s)
+    << " " << g17(t.J_M_W) << " " << g17(t.J_L_N2m2) << " " << g17(t.cost_of_transport) << " "
+    << (t.status.empty() ? "-" : t.status) << "\n";
+  o << "history " << c.history.size() << "\n";
+  for (const auto& h : c.history)
+    o << h.generation << " " << h.evaluations << " " << g17(h.best_cost) << " " << g17(h.generation_best) << " "
+      << g17(h.generation_median) << " " << g17(h.sigma) << " " << h.failures << " " << g17(h.wall_time_s) << "\n";
+  o << "cmaes\n" << c.cmaes;
+  return o.str();
+}
+
+Checkpoint readCheckpoint(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot read the checkpoint (run without --resume to start)");
+  auto bad = [&](const std::string& what) { return InputError(path + ": corrupt checkpoint: " + what); };
+  std::string line, key;
+  std::getline(in, line);
+  if (line != kCheckpointFormat) throw bad("expected '" + std::string(kCheckpointFormat) + "' on line 1");
+  Checkpoint c;
+  auto expect = [&](const char* k) -> std::istringstream {
+    if (!std::getline(in, line)) throw bad(std::string("missing '") + k + "'");
+    std::istringstream ls(line);
+    ls >> key;
+    if (key != k) throw bad(std::string("expected '") + k + "', found '" + key + "'");
+    return ls;
+  };
+  {
+    auto ls = expect("fingerprint");
+    ls.get();
+    std::getline(ls, c.fingerprint);
+  }
+  expect("generation") >> c.generation;
+  expect("evaluations") >> c.evaluations;
+  auto readDouble = [&](std::istream& is) {
+    std::string t;
+    is >> t;
+    return std::strtod(t.c_str(), nullptr);  // handles inf/nan spelled by %g
+  };
+  {
+    auto ls = expect("wall_time_s");
+    c.wall_time_s = readDouble(ls);
+  }
+  {
+    auto ls = expect("best_cost");
+    c.best_cost = readDouble(ls);
+  }
+  expect("best_generation") >> c.best_generation;
+  {
+    auto ls = expect("best_x");
+    int n = 0;
+    ls >> n;
+    c.best_x.resize(n);
+    for (int i = 0; i < n; ++i) c.best_x(i) = readDouble(ls);
+  }
+  {
+    auto ls = expect("best_terms");
+    GaitObjectiveTerms& t = c.best_terms;
+    t.speed = readDouble(ls);
+    t.fall = readDouble(ls);
+    t.effort = readDouble(ls);
+    t.cot = readDouble(ls);
+    t.cost = readDouble(ls);
+    int failed = 0;
+    ls >> failed;
+    t.failed = failed != 0;
+    t.mean_speed_mps = readDouble(ls);
+    t.simulated_time_s = readDouble(ls);
+    t.J_M_W = readDouble(ls);
+    t.J_L_N2m2 = readDouble(ls);
+    t.cost_of_transport = readDouble(ls);
+    ls >> t.status;
+    if (t.status == "-") t.status.clear();
+  }
+  std::size_t nh = 0;
+  expect("history") >> nh;
+  for (std::size_t i = 0; i < nh; ++i) {
+    if (!std::getline(in, line)) throw bad("history truncated");
+    std::istringstream ls(line);
+    GenerationRecord h;
+    ls >> h.generation >> h.evaluations;
+    h.best_cost = readDouble(ls);
+    h.generation_best = readDouble(ls);
+    h.generation_median = readDouble(ls);
+    h.sigma = readDouble(ls);
+    ls >> h.failures;
+    h.wall_time_s = readDouble(ls);
+    c.history.push_back(h);
+  }
+  if (!std::getline(in, line) || line != "cmaes") throw bad("missing 'cmaes'");
+  std::ostringstream rest;
+  rest << in.rdbuf();
+  c.cmaes = rest.str();
+  return c;
+}
+
+std::string historyCsv(const std::vector<GenerationRecord>& history) {
+  std::ostringstream o;
+  o << "generation,evaluations,best_cost,generation_best,generation_median,sigma,failures,wall_time_s\n";
+  for (const auto& h : history)
+    o << h.generation << "," << h.evaluations << "," << g17(h.best_cost) << "," << g17(h.generation_best) << ","
+      << g17(h.generation_median) << "," << g17(h.sigma) << "," << h.failures << "," << g17(h.wall_time_s) << "\n";
+  return o.str();
+}
+
+ProvenanceEntry leaf(const std::string& k, const std::string& v) { return {k, v, {}}; }
+
+}  // namespace
+
+OptimizationResult ControllerOptimizer::run() {
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  if (options_.out_dir.empty()) throw InputError("the optimizer needs an output folder");
+  fs::create_directories(options_.out_dir);
+  const std::string checkpointPath = (fs::path(options_.out_dir) / "checkpoint.txt").string();
+  const std::string bestPath = (fs::path(options_.out_dir) / "best_controller.yaml").string();
+  const std::string historyPath = (fs::path(options_.out_dir) / "generations.csv").string();
+  const int maxGenerations = options_.max_generations >= 0 ? options_.max_generations : scenario_.max_generations;
+  int threads = options_.threads > 0 ? options_.threads : static_cast<int>(std::thread::hardware_concurrency());
+  threads = std::max(1, threads);
+  const int n = static_cast<int>(scenario_.free.size());
+  const CmaEsOptions cmaOptions = cmaesOptions();
+
+  Checkpoint cp;
+  cp.fingerprint = fingerprint();
+  std::unique_ptr<CmaEs> es;
+  if (options_.resume) {
+    Checkpoint loaded = readCheckpoint(checkpointPath);
+    if (loaded.fingerprint != cp.fingerprint)
+      throw InputError(checkpointPath + ": the checkpoint was written for a different scenario (free parameters, " +
+                       "steps, bounds, λ, seed or σ differ)\n  checkpoint: " + loaded.fingerprint +
+                       "\n  scenario:   " + cp.fingerprint);
+    cp = std::move(loaded);
+    es = std::make_unique<CmaEs>(CmaEs::deserialize(cmaOptions, cp.cmaes));
+    if (es->generation() != cp.generation) throw InputError(checkpointPath + ": generation count mismatch");
+    log("[optimize] resuming at generation " + std::to_string(cp.generation) + " (" +
+        std::to_string(cp.evaluations) + " evaluations, best cost " + fmt("%.6g", cp.best_cost) + ")");
+  } else {
+    es = std::make_unique<CmaEs>(cmaOptions, Eigen::VectorXd::Zero(n));
+  }
+  const double wallBefore = cp.wall_time_s;
+  const int firstGeneration = cp.generation;
+
+  auto bestYaml = [&]() {
+    const Eigen::VectorXd p = physicalParameters(scenario_, cp.best_x);
+    ControllerSetup setup = controllerAt(scenario_, p);
+    if (setup.parameters.name.empty()) setup.parameters.name = "optimized";
+    else setup.parameters.name += "_optimized";
+    const GaitObjectiveTerms& t = cp.best_terms;
+    std::vector<ProvenanceEntry> prov = {
+        leaf("tool", "bioloco optimize"),
+        leaf("scenario", scenario_.file),
+        leaf("scenario_name", scenario_.name),
+        leaf("model", scenario_.model_path),
+        leaf("initial_controller", scenario_.controller_path),
+        leaf("seed", std::to_string(scenario_.seed)),
+        leaf("population_size", std::to_string(es->populationSize())),
+        leaf("generation_found", std::to_string(cp.best_generation)),
+        leaf("generations_done", std::to_string(cp.generation)),
+        leaf("evaluations", std::to_string(cp.evaluations)),
+        leaf("wall_time_s", fmt("%.3f", cp.wall_time_s)),
+        leaf("cost", formatDoubleExact(t.cost)),
+        {"terms", "",
+         {leaf("speed", formatDoubleExact(t.speed)), leaf("fall", formatDoubleExact(t.fall)),
+          leaf("effort", formatDoubleExact(t.effort)), leaf("cot", formatDoubleExact(t.cot))}},
+        leaf("status", t.failed ? "failed" : t.status),
+        leaf("mean_speed_mps", formatDoubleExact(t.mean_speed_mps)),
+        leaf("simulated_time_s", formatDoubleExact(t.simulated_time_s)),
+        leaf("duration_s", formatDoubleExact(scenario_.simulation.duration_s)),
+        leaf("integrator", toString(scenario_.simulation.integrator)),
+        leaf("accuracy", formatDoubleExact(scenario_.simulation.accuracy)),
+    };
+    std::vector<ProvenanceEntry> freeValues;
+    for (int i = 0; i < n; ++i) freeValues.push_back(leaf(scenario_.free[i].name, formatDoubleExact(p(i))));
+    prov.push_back({"free", "", freeValues});
+    return writeControllerYaml(setup, prov,
+                               "Best controller so far of bioloco optimize (written atomically each generation).");
+  };
+
+  std::string stop = "max_generations";
+  while (cp.generation < maxGenerations) {
+    if (es->shouldStop()) {
+      stop = toString(es->stopReason());
+      break;
+    }
+    const auto genStart = Clock::now();
+    const std::vector<Eigen::VectorXd> xs = es->ask();
+    const int lambda = static_cast<int>(xs.size());
+    std::vector<GaitObjectiveTerms> terms(lambda);
+    std::atomic<int> next{0};
+    auto worker = [&]() {
+      for (int k = next++; k < lambda; k = next++) {
+        const Eigen::VectorXd p = physicalParameters(scenario_, xs[k]);
+        GaitObjectiveTerms t;
+        try {
+          t = evaluation_(p, controllerAt(scenario_, p));
+          if (!std::isfinite(t.cost) && !t.failed) {
+            t.failed = true;
+            t.message = "non-finite cost";
+          }
+        } catch (const std::exception& e) {
+          t = GaitObjectiveTerms();
+          t.failed = true;
+          t.status = "exception";
+          t.message = e.what();
+        } catch (...) {
+          t = GaitObjectiveTerms();
+          t.failed = true;
+          t.status = "exception";
+          t.message = "unknown exception";
+        }
+        if (t.failed) t.cost = scenario_.objective.failure_cost;
+        terms[k] = std::move(t);
+      }
+    };
+    std::vector<std::thread> pool;
+    for (int i = 1; i < std::min(threads, lambda); ++i) pool.emplace_back(worker);
+    worker();
+    for (auto& t : pool) t.join();
+
+    std::vector<double> costs(lambda);
+    int failures = 0;
+    for (int k = 0; k < lambda; ++k) {
+      costs[k] = terms[k].cost;
+      if (terms[k].failed) {
+        ++failures;
+        log("[optimize] generation " + std::to_string(cp.generation + 1) + " sample " + std::to_string(k) +
+            " failed (" + terms[k].status + "): " + terms[k].message + "; cost " + fmt("%.6g", terms[k].cost));
+      }
+      if (costs[k] < cp.best_cost) {
+        cp.best_cost = costs[k];
+        cp.best_x = xs[k];
+        cp.best_terms = terms[k];
+        cp.best_generation = cp.generation + 1;
+      }
+    }
+    es->tell(costs);
+    cp.generation = es->generation();
+    cp.evaluations += lambda;
+    const double sessionWall = std::chrono::duration<double>(Clock::now() - start).count();
+    cp.wall_time_s = wallBefore + sessionWall;
+    GenerationRecord rec;
+    rec.generation = cp.generation;
+    rec.evaluations = cp.evaluations;
+    rec.best_cost = cp.best_cost;
+    rec.generation_best = *std::min_element(costs.begin(), costs.end());
+    rec.generation_median = median(costs);
+    rec.sigma = es->sigma();
+    rec.failures = failures;
+    rec.wall_time_s = cp.wall_time_s;
+    cp.history.push_back(rec);
+    cp.cmaes = es->serialize();
+
+    // Best controller first, then the checkpoint: a checkpoint never points past the files it vouches for.
+    writeFileAtomically(bestPath, bestYaml());
+    writeFileAtomically(historyPath, historyCsv(cp.history));
+    writeFileAtomically(checkpointPath, writeCheckpoint(cp));
+
+    const double genWall = std::chrono::duration<double>(Clock::now() - genStart).count();
+    const int done = cp.generation - firstGeneration;
+    const double perGen = sessionWall / std::max(1, done);
+    char line[512];
+    std::snprintf(line, sizeof line,
+                  "[optimize] gen %d/%d: best %.6g (this gen %.6g, median %.6g), sigma %.4g, %d failed, "
+                  "%.2f eval/s, ETA %s",
+                  cp.generation, maxGenerations, cp.best_cost, rec.generation_best, rec.generation_median, rec.sigma,
+                  failures, genWall > 0 ? lambda / genWall : 0.0,
+                  duration(perGen * (maxGenerations - cp.generation)).c_str());
+    log(line);
+  }
+  if (cp.generation >= maxGenerations && es->shouldStop()) stop = toString(es->stopReason());
+
+  OptimizationResult r;
+  r.generations = cp.generation;
+  r.evaluations = cp.evaluations;
+  r.best_cost = cp.best_cost;
+  r.best_x = cp.best_x;
+  r.best_parameters = cp.best_x.size() ? physicalParameters(scenario_, cp.best_x) : Eigen::VectorXd();
+  r.best_terms = cp.best_terms;
+  r.best_generation = cp.best_generation;
+  r.stop_reason = stop;
+  r.history = cp.history;
+  r.cmaes_state = es->serialize();
+  r.wall_time_s = cp.wall_time_s;
+  return r;
+}
+
+}  // namespace bioloco

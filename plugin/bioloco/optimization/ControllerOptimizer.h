@@ -1,0 +1,138 @@
+#pragma once
+/** @file
+ * Optimizes reflex-controller parameters with CMA-ES (the paper's §5 set-up): a scenario file names the model,
+ * the initial controller, the free parameters, the simulation options, the objective weights and the CMA-ES
+ * settings; each generation's λ samples are simulated in N threads; every generation writes a progress line, a
+ * checkpoint and the best controller so far. See docs/optimizer.md.
+ *
+ * Parameter space: CMA-ES runs in normalized coordinates x_i = (p_i − p0_i)/σ_i, with p0 the initial
+ * controller's value and σ_i the scenario's `step` (parameter units, i.e. the controller file's units: degrees
+ * for `_deg` names), from x0 = 0 with global σ = `cmaes.sigma` (default 1), C₀ = I. Bounds [lower, upper] (the
+ * scenario's, defaulting to the range the controller loader accepts) become [(lower − p0)/σ_i, (upper − p0)/σ_i]
+ * and are enforced by CmaEs's bounds handling, so every sample is a loadable controller.
+ *
+ * Determinism: sample k of a generation is always evaluated from ask()'s k-th point and its cost stored at
+ * index k, whatever thread ran it, so a run is identical for any thread count; a resumed run continues from the
+ * checkpoint's exact CMA-ES state (RNG included) and equals an uninterrupted run bit for bit.
+ */
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "bioloco/control/ReflexControllerParameterSpace.h"
+#include "bioloco/model/ModelDescription.h"
+#include "bioloco/optimization/CmaEs.h"
+#include "bioloco/optimization/GaitObjective.h"
+#include "bioloco/simulation/GaitSimulation.h"
+
+namespace bioloco {
+
+/** One free parameter of a scenario. */
+struct FreeParameter {
+  std::string name;      ///< ReflexControllerParameterSpace name, e.g. "stance.G_SOL"
+  double initial = 0;    ///< p0, from the initial controller (file units)
+  double step = 0;       ///< σ_i > 0 (file units): one unit of the normalized coordinate
+  double lower = 0, upper = 0;  ///< bounds (file units; may be ∓infinity)
+};
+
+/** A scenario file (`format: bioloco-scenario/1`, docs/optimizer.md), with its paths resolved and the initial
+ *  controller loaded. */
+struct OptimizationScenario {
+  std::string file;              ///< the scenario file read ("" from text)
+  std::string name;
+  std::string model_path;        ///< resolved relative to the scenario's folder
+  std::string controller_path;   ///< the initial controller, resolved likewise
+  ControllerSetup initial_controller;
+  std::vector<FreeParameter> free;
+  SimulationOptions simulation;  ///< duration, integrator, accuracy (record_interval_s = 0)
+  GaitObjectiveWeights objective;
+  int population_size = 16;      ///< λ
+  int max_generations = 100;     ///< total generations of the run (resume counts those done)
+  std::uint64_t seed = 1;
+  double sigma = 1.0;            ///< global σ₀ in normalized coordinates
+  CmaEsBoundsHandling bounds_handling = CmaEsBoundsHandling::kPiecewiseQuadratic;
+};
+
+/** Loads and validates a scenario (InputError with file:line:column:key). */
+OptimizationScenario loadOptimizationScenario(const std::string& path);
+/** Same from text; relative model/controller paths resolve against `base_dir`. */
+OptimizationScenario parseOptimizationScenario(const std::string& yaml_text, const std::string& source_name,
+                                               const std::string& base_dir);
+
+/** The free parameters' values (file units, scenario order) of normalized point x: p_i = p0_i + σ_i·x_i. */
+Eigen::VectorXd physicalParameters(const OptimizationScenario& scenario, const Eigen::VectorXd& x);
+/** The initial controller with the free parameters set to `p` (file units, scenario order). */
+ControllerSetup controllerAt(const OptimizationScenario& scenario, const Eigen::VectorXd& p);
+
+/** Simulates one controller and scores it; never throws (an exception becomes a failure with its message). */
+GaitObjectiveTerms evaluateController(const ModelDescription& model, const ControllerSetup& controller,
+                                      const SimulationOptions& options, const GaitObjective& objective);
+
+/** An evaluation: the terms of the controller `setup`, whose free parameters are `p` (file units). Called
+ *  concurrently from several threads; must not share mutable state. May throw; a throw or a non-finite cost
+ *  counts as a failure (the scenario's failure_cost). */
+using ControllerEvaluation = std::function<GaitObjectiveTerms(const Eigen::VectorXd& p, const ControllerSetup& setup)>;
+
+/** Options of a run (the command line). */
+struct ControllerOptimizerOptions {
+  std::string out_dir;           ///< checkpoint.txt, best_controller.yaml, generations.csv (created if missing)
+  int threads = 1;               ///< evaluation threads; 0 = std::thread::hardware_concurrency()
+  bool resume = false;           ///< continue from out_dir/checkpoint.txt (error if missing)
+  int max_generations = -1;      ///< ≥ 0 overrides the scenario's total
+  /** Receives the progress and failure lines; default: stderr. */
+  std::function<void(const std::string&)> log;
+};
+
+/** One generation's record (generations.csv and the checkpoint). */
+struct GenerationRecord {
+  int generation = 0;            ///< 1-based
+  std::int64_t evaluations = 0;  ///< total after this generation
+  double best_cost = 0;          ///< best so far
+  double generation_best = 0, generation_median = 0;
+  double sigma = 0;              ///< CMA-ES σ after the update
+  int failures = 0;
+  double wall_time_s = 0;        ///< total after this generation
+};
+
+struct OptimizationResult {
+  int generations = 0;
+  std::int64_t evaluations = 0;
+  double best_cost = 0;
+  Eigen::VectorXd best_x;              ///< normalized
+  Eigen::VectorXd best_parameters;     ///< file units
+  GaitObjectiveTerms best_terms;
+  int best_generation = 0;
+  std::string stop_reason;             ///< max_generations, or a CMA-ES stop rule
+  std::vector<GenerationRecord> history;
+  std::string cmaes_state;             ///< CmaEs::serialize() at the end (bit-exact comparisons)
+  double wall_time_s = 0;
+};
+
+class ControllerOptimizer {
+ public:
+  /** Evaluations simulate the scenario's model (each in its own GaitSimulation). */
+  ControllerOptimizer(OptimizationScenario scenario, ControllerOptimizerOptions options);
+  /** Evaluations call `evaluation` instead (tests, custom objectives). */
+  ControllerOptimizer(OptimizationScenario scenario, ControllerOptimizerOptions options,
+                      ControllerEvaluation evaluation);
+
+  /** Runs (or resumes) until max_generations or a CMA-ES stop rule. Throws InputError for a missing or
+   *  mismatched checkpoint, std::runtime_error for I/O failures. */
+  OptimizationResult run();
+
+  const OptimizationScenario& scenario() const { return scenario_; }
+  CmaEsOptions cmaesOptions() const;
+
+ private:
+  std::string fingerprint() const;
+  void log(const std::string& line) const;
+
+  OptimizationScenario scenario_;
+  ControllerOptimizerOptions options_;
+  ControllerEvaluation evaluation_;
+};
+
+}  // namespace bioloco

@@ -1,0 +1,46 @@
+#include "bioloco/optimization/GaitObjective.h"
+
+#include <cmath>
+
+namespace bioloco {
+
+GaitObjective::GaitObjective(const GaitObjectiveWeights& weights, double mass_kg, double duration_s)
+    : weights_(weights),
+      w_e_(weights.w_effort >= 0 ? weights.w_effort : (mass_kg > 0 ? 0.004 / mass_kg : 0.0)),
+      duration_s_(duration_s) {}
+
+GaitObjectiveTerms GaitObjective::failure(const std::string& status, const std::string& message) const {
+  GaitObjectiveTerms t;
+  t.failed = true;
+  t.status = status;
+  t.message = message;
+  t.cost = weights_.failure_cost;
+  return t;
+}
+
+GaitObjectiveTerms GaitObjective::evaluate(const SimulationSummary& s) const {
+  if (s.status == "unstable") return failure(s.status, s.reason.empty() ? "unstable simulation" : s.reason);
+  GaitObjectiveTerms t;
+  t.status = s.status;
+  t.mean_speed_mps = s.mean_speed_mps;
+  t.simulated_time_s = s.simulated_time_s;
+  const double T = s.simulated_time_s;
+  t.J_M_W = T > 0 ? (s.metabolic_energy_J + s.basal_energy_J) / T : 0.0;
+  t.J_L_N2m2 = s.limit_torque_squared_mean;
+  t.cost_of_transport = s.cost_of_transport_J_per_kg_m;
+  const double dv = s.mean_speed_mps - weights_.target_speed_mps;
+  t.speed = weights_.w_speed * dv * dv * T;
+  t.fall = s.fell ? weights_.w_fall * std::max(0.0, duration_s_ - s.fall_time_s) : 0.0;
+  t.effort = w_e_ * (weights_.w_M * t.J_M_W + weights_.w_L * t.J_L_N2m2);
+  t.cot = weights_.w_cot != 0 ? weights_.w_cot * t.cost_of_transport : 0.0;
+  t.cost = t.speed + t.fall + t.effort + t.cot;
+  if (!std::isfinite(t.cost)) {
+    GaitObjectiveTerms f = failure(s.status, "non-finite objective term");
+    f.mean_speed_mps = t.mean_speed_mps;
+    f.simulated_time_s = T;
+    return f;
+  }
+  return t;
+}
+
+}  // namespace bioloco

@@ -1,0 +1,61 @@
+#!/usr/bin/env python3
+"""Integrator x accuracy table for the walker (docs/benchmarks.md).
+
+For each integrator setting, simulates the shipped walker and controller for --duration seconds, and reports the
+real-time factor, steps, realizations, and the deviation of the gait from a tight-accuracy reference run
+(RungeKuttaMerson, accuracy 1e-6): the largest difference of any clinical hip/knee/ankle angle over the run (deg)
+and of the COM forward position at the end (mm).
+
+Usage: python3 tools/bench/integrator_table.py [--model M] [--controller C] [--duration 1.0] [--out DIR]
+"""
+import argparse, csv, os, subprocess, sys
+
+ANGLES = [f"{j}{s}_deg" for s in ("_r", "_l") for j in ("hip_flexion", "knee_flexion", "ankle_dorsiflexion")]
+
+def run(bioloco, model, controller, duration, out, integ, acc=None, step=None):
+    args = [bioloco, "simulate", model, "--controller", controller, "--duration", str(duration),
+            "--integrator", integ, "--out", out, "--record-interval", "0.005", "--no-stop-on-fall"]
+    if acc is not None: args += ["--accuracy", str(acc)]
+    if step is not None: args += ["--fixed-step", str(step)]
+    rc = subprocess.run(args, capture_output=True, text=True).returncode
+    summary = {}
+    for line in open(os.path.join(out, "summary.yaml")):
+        if ":" in line and not line.startswith("#"):
+            k, v = line.split(":", 1)
+            summary[k.strip()] = v.strip()
+    rows = list(csv.DictReader(open(os.path.join(out, "timeseries.csv")))) if os.path.exists(os.path.join(out, "timeseries.csv")) else []
+    return rc, summary, rows
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--bioloco", default="./build/tools/bioloco")
+    ap.add_argument("--model", default="models/gh2010_walker.yaml")
+    ap.add_argument("--controller", default="models/controllers/gh2010_walk.yaml")
+    ap.add_argument("--duration", type=float, default=1.0)
+    ap.add_argument("--out", default="results/integrator_table")
+    a = ap.parse_args()
+    os.makedirs(a.out, exist_ok=True)
+    _, ref_s, ref = run(a.bioloco, a.model, a.controller, a.duration, os.path.join(a.out, "reference"), "rkm", 1e-6)
+    settings = [("rkm", 1e-2, None), ("rkm", 1e-3, None), ("rkm", 1e-4, None),
+                ("rk3", 1e-2, None), ("rk3", 1e-3, None),
+                ("see2", 1e-2, None), ("see2", 1e-3, None), ("see2", 1e-4, None),
+                ("cpodes", 1e-3, None), ("fixed_rk2", None, 1/2400), ("fixed_see", None, 1/2400)]
+    print(f"model {a.model}, controller {a.controller}, {a.duration} s; reference rkm 1e-6: "
+          f"{ref_s.get('real_time_factor')}x real time, {ref_s.get('integrator_steps')} steps")
+    print("| integrator | accuracy / step | status | x real time | steps | realizations | max angle dev (deg) | COM x dev at end (mm) |")
+    print("|---|---|---|---|---|---|---|---|")
+    for integ, acc, step in settings:
+        name = f"{integ}_{acc if acc else step:.3g}"
+        rc, s, rows = run(a.bioloco, a.model, a.controller, a.duration, os.path.join(a.out, name), integ, acc, step)
+        n = min(len(rows), len(ref))
+        dev = max((abs(float(rows[i][k]) - float(ref[i][k])) for i in range(n) for k in ANGLES), default=float("nan"))
+        dcom = 1000 * abs(float(rows[n - 1]["com_x_m"]) - float(ref[n - 1]["com_x_m"])) if n else float("nan")
+        label = f"{acc:g}" if acc else f"1/{round(1/step)} s"
+        status = s.get("status", "?")
+        if status == "unstable": dev = dcom = float("nan")
+        print(f"| {integ} | {label} | {status} | {float(s.get('real_time_factor', 'nan')):.2f} | {s.get('integrator_steps')} | "
+              f"{s.get('realizations')} | {dev:.3g} | {dcom:.3g} |")
+        sys.stdout.flush()
+
+if __name__ == "__main__":
+    main()
