@@ -47,6 +47,11 @@ TEST(GaitSimulation, ShippedWalkerStartsWalkingWithFiniteEnergetics) {
   for (std::size_t i = 0; i < ts.rows(); ++i)
     maxGrf = std::max({maxGrf, ts.at(i, ts.column("grf_r_y_N")), ts.at(i, ts.column("grf_l_y_N"))});
   EXPECT_GT(maxGrf, 0.8 * 80 * 9.81);
+  // Muscle torques are reported per joint: the stance ankle plantarflexes (positive) at some point.
+  double maxAnkle = 0;
+  for (std::size_t i = 0; i < ts.rows(); ++i)
+    maxAnkle = std::max({maxAnkle, ts.at(i, ts.column("ankle_r_muscle_torque_Nm")), ts.at(i, ts.column("ankle_l_muscle_torque_Nm"))});
+  EXPECT_GT(maxAnkle, 20.0);
 }
 
 TEST(GaitSimulation, SameRunTwiceGivesTheSameResult) {

@@ -236,7 +236,7 @@ std::vector<double> GaitSimulation::sampleRow(const State& s) const {
           continue;
         const auto& o = m.getOutputs(s);
         for (std::size_t k = 0; k < p.joints.size(); ++k)
-          if (p.joints[k].joint == coord) muscle += o.joint_torques_Nm[k];
+          if (p.joints[k].joint == j) muscle += o.joint_torques_Nm[k];  // muscle-set joint name
       }
       double limit = 0;
       for (const auto& l : model_->getSoftLimits())

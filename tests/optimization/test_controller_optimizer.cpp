@@ -1,0 +1,315 @@
+// The controller optimizer: named parameter access and the controller writer, the scenario loader, thread-count
+// independence, bit-exact kill-and-resume, failed evaluations, and one real walker evaluation.
+//   ./build/tests/bioloco_tests --gtest_filter='ReflexControllerParameterSpace*:ControllerOptimizer*'
+#include "bioloco/optimization/ControllerOptimizer.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+#include <unistd.h>
+
+#include "bioloco/control/ReflexControllerParameterSpace.h"
+#include "bioloco/io/InputError.h"
+
+namespace bioloco {
+namespace {
+
+namespace fs = std::filesystem;
+using Space = ReflexControllerParameterSpace;
+
+std::string src(const std::string& rel) { return std::string(BIOLOCO_SOURCE_DIR) + "/" + rel; }
+
+std::string tmpDir(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("bioloco_opt_test_" + std::to_string(::getpid())) / name;
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p.string();
+}
+
+std::string readFile(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+void expectSameSetup(const ControllerSetup& a, const ControllerSetup& b) {
+  const auto names = Space::parameters(a);
+  ASSERT_EQ(names.size(), Space::parameters(b).size());
+  for (const auto& p : names) {
+    ASSERT_TRUE(Space::has(b, p.name)) << p.name;
+    EXPECT_EQ(Space::get(a, p.name), Space::get(b, p.name)) << p.name;
+  }
+  // Bit-exact radians, not only the degree views.
+  EXPECT_EQ(a.parameters.trunk_HFL.target_rad, b.parameters.trunk_HFL.target_rad);
+  EXPECT_EQ(a.parameters.theta_h0_rad, b.parameters.theta_h0_rad);
+  EXPECT_EQ(a.parameters.sp_VAS.target_rad, b.parameters.sp_VAS.target_rad);
+  EXPECT_EQ(a.parameters.theta_k_off_rad, b.parameters.theta_k_off_rad);
+  EXPECT_EQ(a.parameters.p, b.parameters.p);
+  EXPECT_EQ(a.parameters.q, b.parameters.q);
+  EXPECT_EQ(a.parameters.s, b.parameters.s);
+  EXPECT_EQ(a.parameters.hip_target_global, b.parameters.hip_target_global);
+  EXPECT_EQ(a.parameters.sp_replaces, b.parameters.sp_replaces);
+  EXPECT_EQ(a.parameters.name, b.parameters.name);
+  EXPECT_EQ(a.initial_state.joints_deg, b.initial_state.joints_deg);
+  EXPECT_EQ(a.initial_state.pelvis_vx_mps, b.initial_state.pelvis_vx_mps);
+}
+
+TEST(ReflexControllerParameterSpace, NamesFollowTheFileAndConvertDegrees) {
+  const ControllerSetup s = loadControllerSetup(src("models/controllers/gh2010_walk.yaml"));
+  EXPECT_EQ(Space::get(s, "stance.G_SOL"), 1.2);
+  EXPECT_EQ(Space::get(s, "stance.p.VAS"), 0.08);
+  EXPECT_EQ(Space::get(s, "stance.trunk_pd.HAM.K_per_rad"), 1.91);
+  EXPECT_NEAR(Space::get(s, "stance.trunk_pd.HAM.target_deg"), 6.0, 1e-12);
+  EXPECT_NEAR(Space::get(s, "swing.sp_pd.VAS.target_deg"), 5.0, 1e-12);
+  EXPECT_EQ(Space::get(s, "swing.d_SP"), -10.0);
+  EXPECT_EQ(Space::get(s, "balance.c_d_rad_per_m"), 0.0);
+  EXPECT_EQ(Space::get(s, "initial_state.pelvis_vx_mps"), 1.3);
+  EXPECT_EQ(Space::get(s, "initial_state.joints_deg.hip_r"), 140.0);
+  ControllerSetup t = s;
+  Space::set(t, "swing.theta_h0_deg", 30);
+  EXPECT_NEAR(t.parameters.theta_h0_rad, 30 * M_PI / 180, 1e-15);
+  Space::set(t, "swing.G_TA", 2.5);
+  EXPECT_EQ(t.parameters.G_TA_swing, 2.5);
+  EXPECT_EQ(t.parameters.G_TA, 1.1);  // stance G_TA untouched
+}
+
+TEST(ReflexControllerParameterSpace, UnknownNamesListCloseMatches) {
+  const ControllerSetup s = loadControllerSetup(src("models/controllers/gh2010_walk.yaml"));
+  try {
+    Space::get(s, "stance.G_SOLL");
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("did you mean: stance.G_SOL"), std::string::npos) << e.what();
+  }
+  try {
+    ControllerSetup t = s;
+    Space::set(t, "G_VAS", 1.0);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("stance.G_VAS"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(Space::get(s, "initial_state.joints_deg.elbow_r"), InputError);
+}
+
+TEST(ReflexControllerParameterSpace, WriterRoundTripsExactlyWithProvenance) {
+  const std::string dir = tmpDir("roundtrip");
+  ControllerSetup s = loadControllerSetup(src("models/controllers/gh2010_walk.yaml"));
+  // Unchanged file.
+  {
+    const std::string path = dir + "/same.yaml";
+    std::ofstream(path) << writeControllerYaml(s);
+    expectSameSetup(s, loadControllerSetup(path));
+  }
+  // Awkward values everywhere, degrees and radians included.
+  double v = 0.1234567890123;
+  for (const auto& p : Space::parameters(s)) {
+    const double x = std::min(p.max, std::max(p.min, Space::get(s, p.name) + v));
+    Space::set(s, p.name, x);
+    v = std::fmod(v * 1.61803398875 + 0.0137, 0.9);
+  }
+  s.parameters.hip_target_global = true;
+  s.parameters.sp_replaces = false;
+  s.parameters.s[static_cast<int>(MuscleType::TA)] = 0.3;  // not one of the four listed offsets: still saved
+  std::vector<ProvenanceEntry> prov = {{"tool", "test", {}},
+                                       {"cost", "12.5", {}},
+                                       {"terms", "", {{"speed", "1", {}}, {"note", "a \"quoted\": text", {}}}}};
+  const std::string path = dir + "/changed.yaml";
+  std::ofstream(path) << writeControllerYaml(s, prov, "round trip\nsecond line");
+  const ControllerSetup back = loadControllerSetup(path);
+  expectSameSetup(s, back);
+  EXPECT_EQ(back.parameters.s[static_cast<int>(MuscleType::TA)], 0.3);
+  EXPECT_NE(readFile(path).find("provenance:\n  tool: \"test\"\n  cost: 12.5\n  terms:\n    speed: 1\n"),
+            std::string::npos)
+      << readFile(path);
+}
+
+// A small scenario over the real model and controller (the synthetic tests never simulate).
+std::string scenarioText(int lambda, const std::string& extra_free = "") {
+  return "format: bioloco-scenario/1\n"
+         "name: test\n"
+         "model: ../gh2010_walker.yaml\n"
+         "controller: ../controllers/gh2010_walk.yaml\n"
+         "simulation: {duration_s: 0.3, integrator: see2, accuracy: 1.0e-3}\n"
+         "objective: {target_speed_mps: 1.25, failure_cost: 1.0e+6}\n"
+         "cmaes: {population_size: " + std::to_string(lambda) + ", max_generations: 6, seed: 7}\n"
+         "free:\n"
+         "  - {name: stance.G_SOL, step: 0.1}\n"
+         "  - {name: stance.trunk_pd.HFL.target_deg, step: 1, lower: -20, upper: 30}\n"
+         "  - {name: swing.d_SP, step: 0.5}\n"
+         "  - {name: initial_state.joints_deg.hip_r, step: 2}\n"
+         "  - {name: balance.c_d_rad_per_m, step: 0.1, lower: -1, upper: 1}\n" + extra_free;
+}
+
+OptimizationScenario testScenario(int lambda = 8) {
+  return parseOptimizationScenario(scenarioText(lambda), "test_scenario.yaml", src("models/scenarios"));
+}
+
+// A rugged but cheap synthetic cost of the physical parameters (minimum away from p0).
+GaitObjectiveTerms synthetic(const Eigen::VectorXd& p, const ControllerSetup& setup) {
+  const double targets[] = {1.5, 10.0, -9.0, 150.0, 0.3};
+  GaitObjectiveTerms t;
+  for (int i = 0; i < p.size(); ++i) t.speed += std::pow((p(i) - targets[i]) / (1 + std::abs(targets[i])), 2);
+  t.fall = 0.01 * std::sin(10 * p(0));
+  // The controller handed over carries the same values.
+  t.effort = 1e-3 * std::abs(setup.parameters.G_SOL - p(0));
+  t.cost = t.speed + t.fall + t.effort;
+  return t;
+}
+
+ControllerOptimizerOptions quietOptions(const std::string& dir, int threads, std::vector<std::string>* lines = nullptr) {
+  ControllerOptimizerOptions o;
+  o.out_dir = dir;
+  o.threads = threads;
+  auto mu = std::make_shared<std::mutex>();
+  o.log = [lines, mu](const std::string& l) {
+    std::lock_guard<std::mutex> lock(*mu);
+    if (lines) lines->push_back(l);
+  };
+  return o;
+}
+
+TEST(ControllerOptimizer, ScenarioLoaderResolvesAndChecks) {
+  const OptimizationScenario s = loadOptimizationScenario(src("models/scenarios/walk_1.25.yaml"));
+  EXPECT_EQ(s.population_size, 16);
+  EXPECT_EQ(s.simulation.integrator, IntegratorKind::SemiExplicitEuler2);
+  EXPECT_EQ(s.simulation.accuracy, 1e-3);
+  EXPECT_EQ(s.simulation.duration_s, 10.0);
+  EXPECT_EQ(s.objective.target_speed_mps, 1.25);
+  EXPECT_GE(s.free.size(), 40u);
+  EXPECT_TRUE(fs::exists(s.model_path)) << s.model_path;
+  try {
+    parseOptimizationScenario(scenarioText(8, "  - {name: swing.G_TAA, step: 0.1}\n"), "bad.yaml",
+                              src("models/scenarios"));
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("bad.yaml:"), std::string::npos) << m;
+    EXPECT_NE(m.find("swing.G_TA"), std::string::npos) << m;
+  }
+  EXPECT_THROW(parseOptimizationScenario(scenarioText(8, "  - {name: swing.G_TA, step: 0.1, upper: 500}\n"),
+                                         "bad.yaml", src("models/scenarios")),
+               InputError);
+}
+
+TEST(ControllerOptimizer, SameResultWithOneAndTwoThreads) {
+  const auto a = ControllerOptimizer(testScenario(), quietOptions(tmpDir("t1"), 1), synthetic).run();
+  const auto b = ControllerOptimizer(testScenario(), quietOptions(tmpDir("t2"), 2), synthetic).run();
+  EXPECT_EQ(a.generations, 6);
+  EXPECT_EQ(a.evaluations, 48);
+  EXPECT_EQ(a.cmaes_state, b.cmaes_state);
+  EXPECT_EQ(a.best_cost, b.best_cost);
+  EXPECT_EQ(a.best_x, b.best_x);
+  EXPECT_LT(a.best_cost, a.history.front().generation_median);
+  ASSERT_EQ(a.history.size(), b.history.size());
+  for (std::size_t i = 0; i < a.history.size(); ++i) {
+    EXPECT_EQ(a.history[i].generation_median, b.history[i].generation_median);
+    EXPECT_EQ(a.history[i].sigma, b.history[i].sigma);
+  }
+}
+
+TEST(ControllerOptimizer, KillAndResumeEqualsUninterruptedRun) {
+  const auto full = ControllerOptimizer(testScenario(), quietOptions(tmpDir("full"), 2), synthetic).run();
+  const std::string dir = tmpDir("resumed");
+  ControllerOptimizerOptions first = quietOptions(dir, 1);
+  first.max_generations = 3;
+  const auto part = ControllerOptimizer(testScenario(), first, synthetic).run();
+  EXPECT_EQ(part.generations, 3);
+  EXPECT_TRUE(fs::exists(dir + "/checkpoint.txt"));
+  EXPECT_TRUE(fs::exists(dir + "/generations.csv"));
+  // The best controller so far is a loadable controller file with provenance.
+  const ControllerSetup best = loadControllerSetup(dir + "/best_controller.yaml");
+  const Eigen::VectorXd p = physicalParameters(testScenario(), part.best_x);
+  EXPECT_EQ(best.parameters.G_SOL, p(0));
+  EXPECT_EQ(best.initial_state.joints_deg.at("hip_r"), p(3));
+  EXPECT_NE(readFile(dir + "/best_controller.yaml").find("generation_found:"), std::string::npos);
+
+  ControllerOptimizerOptions second = quietOptions(dir, 2);
+  second.resume = true;
+  const auto resumed = ControllerOptimizer(testScenario(), second, synthetic).run();
+  EXPECT_EQ(resumed.generations, 6);
+  EXPECT_EQ(resumed.evaluations, full.evaluations);
+  EXPECT_EQ(resumed.cmaes_state, full.cmaes_state);
+  EXPECT_EQ(resumed.best_cost, full.best_cost);
+  EXPECT_EQ(resumed.best_x, full.best_x);
+  EXPECT_EQ(resumed.best_generation, full.best_generation);
+  ASSERT_EQ(resumed.history.size(), full.history.size());
+  for (std::size_t i = 0; i < full.history.size(); ++i) {
+    EXPECT_EQ(resumed.history[i].best_cost, full.history[i].best_cost);
+    EXPECT_EQ(resumed.history[i].generation_median, full.history[i].generation_median);
+    EXPECT_EQ(resumed.history[i].sigma, full.history[i].sigma);
+  }
+
+  // A checkpoint of another scenario is refused.
+  ControllerOptimizerOptions other = quietOptions(dir, 1);
+  other.resume = true;
+  EXPECT_THROW(ControllerOptimizer(testScenario(6), other, synthetic).run(), InputError);
+  ControllerOptimizerOptions missing = quietOptions(tmpDir("missing"), 1);
+  missing.resume = true;
+  EXPECT_THROW(ControllerOptimizer(testScenario(), missing, synthetic).run(), InputError);
+}
+
+TEST(ControllerOptimizer, FailedEvaluationsGetTheWorstCostAndTheRunContinues) {
+  std::vector<std::string> lines;
+  int calls = 0;
+  std::mutex mu;
+  auto flaky = [&](const Eigen::VectorXd& p, const ControllerSetup& s) {
+    int k;
+    {
+      std::lock_guard<std::mutex> lock(mu);
+      k = calls++;
+    }
+    (void)k;
+    if (p(0) > 1.25) throw std::runtime_error("synthetic crash");
+    GaitObjectiveTerms t = synthetic(p, s);
+    if (p(1) > 6.5) t.cost = std::nan("");
+    return t;
+  };
+  const auto r = ControllerOptimizer(testScenario(), quietOptions(tmpDir("fail"), 2, &lines), flaky).run();
+  EXPECT_EQ(r.generations, 6);
+  int failures = 0;
+  for (const auto& h : r.history) failures += h.failures;
+  EXPECT_GT(failures, 0);
+  EXPECT_LT(failures, 48);
+  EXPECT_TRUE(std::isfinite(r.best_cost));
+  EXPECT_LT(r.best_cost, 1e6);
+  bool crash = false, nan = false;
+  for (const auto& l : lines) {
+    crash = crash || l.find("synthetic crash") != std::string::npos;
+    nan = nan || l.find("non-finite cost") != std::string::npos;
+  }
+  EXPECT_TRUE(crash);
+  EXPECT_TRUE(nan);
+  for (const auto& h : r.history) EXPECT_LE(h.generation_median, 1e6);
+}
+
+TEST(ControllerOptimizer, RealWalkerEvaluationIsFinite) {
+  const OptimizationScenario s = testScenario();
+  const ModelDescription model = loadModelDescription(s.model_path);
+  const GaitObjective objective(s.objective, model.totalMass(), s.simulation.duration_s);
+  EXPECT_NEAR(objective.effortWeight(), 0.004 / model.totalMass(), 1e-15);
+  const GaitObjectiveTerms t = evaluateController(model, s.initial_controller, s.simulation, objective);
+  EXPECT_FALSE(t.failed) << t.status << ": " << t.message;
+  EXPECT_TRUE(std::isfinite(t.cost));
+  EXPECT_NEAR(t.cost, t.speed + t.fall + t.effort + t.cot, 1e-9 * std::abs(t.cost));
+  EXPECT_GT(t.effort, 0);
+  EXPECT_NEAR(t.simulated_time_s, 0.3, 0.02);
+  // The same through the optimizer's own evaluation (one generation of two samples).
+  OptimizationScenario tiny = parseOptimizationScenario(
+      "format: bioloco-scenario/1\nmodel: ../gh2010_walker.yaml\ncontroller: ../controllers/gh2010_walk.yaml\n"
+      "simulation: {duration_s: 0.2, integrator: see2}\nobjective: {target_speed_mps: 1.25}\n"
+      "cmaes: {population_size: 2, max_generations: 1}\nfree:\n  - {name: stance.G_SOL, step: 0.05}\n",
+      "tiny.yaml", src("models/scenarios"));
+  const auto r = ControllerOptimizer(tiny, quietOptions(tmpDir("real"), 2)).run();
+  EXPECT_EQ(r.evaluations, 2);
+  EXPECT_FALSE(r.best_terms.failed) << r.best_terms.message;
+  EXPECT_TRUE(std::isfinite(r.best_cost));
+}
+
+}  // namespace
+}  // namespace bioloco
