@@ -95,8 +95,8 @@ class ReflexController::Impl : public SimTK::Force::Custom::Implementation, publ
     }
     return std::atan2(D[0], D[1]);
   }
-  double dTilde(const State& s, int leg) const {
-    const SimTK::Vec3 com = matter_.calcSystemMassCenterLocationInGround(s);
+  double dTilde(const State& s, int leg) const { return dTilde(s, leg, matter_.calcSystemMassCenterLocationInGround(s)); }
+  double dTilde(const State& s, int leg, const SimTK::Vec3& com) const {
     const SimTK::Vec3 ankle =
         matter_.getMobilizedBody(w_.legs[leg].ankle_body).findStationLocationInGround(s, w_.legs[leg].ankle_station);
     return (com[0] - ankle[0]) / w_.leg_length_m;
@@ -111,6 +111,7 @@ class ReflexController::Impl : public SimTK::Force::Custom::Implementation, publ
   using Signals = std::array<std::array<double, kHipSignals>, kNumGroups>;
   void sense(const State& s, Signals& x) const {
     using M = MuscleType;
+    const SimTK::Vec3 com = matter_.calcSystemMassCenterLocationInGround(s);
     for (int leg = 0; leg < 2; ++leg) {
       const ReflexLegWiring& L = w_.legs[leg];
       auto F = [&](M m) {
@@ -125,7 +126,7 @@ class ReflexController::Impl : public SimTK::Force::Custom::Implementation, publ
       // Clinical flexion angles from GH2010 inner angles: θ = π − φ.
       h[kHipFlex] = SimTK::Pi - L.hip.angle(matter_, s);
       h[kHipFlexRate] = -L.hip.angularVelocity(matter_, s);
-      h[kDtilde] = dTilde(s, leg);
+      h[kDtilde] = dTilde(s, leg, com);
       double* k = &x[kKneeGroup][leg * kKneePerLeg];
       k[kVasF] = F(M::VAS);
       k[kKneeFlex] = SimTK::Pi - L.knee.angle(matter_, s);
