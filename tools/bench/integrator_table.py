@@ -3,8 +3,8 @@
 
 For each integrator setting, simulates the shipped walker and controller for --duration seconds, and reports the
 real-time factor, steps, realizations, and the deviation of the gait from a tight-accuracy reference run
-(RungeKuttaMerson, accuracy 1e-6): the largest difference of any clinical hip/knee/ankle angle over the run (deg)
-and of the COM forward position at the end (mm).
+(RungeKuttaMerson, accuracy 1e-6): the largest difference of any clinical hip/knee/ankle angle over the first
+0.3 s (before the first touchdown's contact-mode switches) and over the whole run (deg), and the mean speed.
 
 Usage: python3 tools/bench/integrator_table.py [--model M] [--controller C] [--duration 1.0] [--out DIR]
 """
@@ -41,20 +41,22 @@ def main():
                 ("see2", 1e-2, None), ("see2", 1e-3, None), ("see2", 1e-4, None),
                 ("cpodes", 1e-3, None), ("fixed_rk2", None, 1/2400), ("fixed_see", None, 1/2400)]
     print(f"model {a.model}, controller {a.controller}, {a.duration} s; reference rkm 1e-6: "
-          f"{ref_s.get('real_time_factor')}x real time, {ref_s.get('integrator_steps')} steps")
-    print("| integrator | accuracy / step | status | x real time | steps | realizations | max angle dev (deg) | COM x dev at end (mm) |")
-    print("|---|---|---|---|---|---|---|---|")
+          f"{ref_s.get('real_time_factor')}x real time, {ref_s.get('integrator_steps')} steps, "
+          f"mean speed {ref_s.get('mean_speed_mps')} m/s")
+    print("| integrator | accuracy / step | status | x real time | steps | realizations | max angle dev, first 0.3 s (deg) | max angle dev, whole run (deg) | mean speed (m/s) |")
+    print("|---|---|---|---|---|---|---|---|---|")
     for integ, acc, step in settings:
         name = f"{integ}_{acc if acc else step:.3g}"
         rc, s, rows = run(a.bioloco, a.model, a.controller, a.duration, os.path.join(a.out, name), integ, acc, step)
         n = min(len(rows), len(ref))
         dev = max((abs(float(rows[i][k]) - float(ref[i][k])) for i in range(n) for k in ANGLES), default=float("nan"))
-        dcom = 1000 * abs(float(rows[n - 1]["com_x_m"]) - float(ref[n - 1]["com_x_m"])) if n else float("nan")
+        early = max((abs(float(rows[i][k]) - float(ref[i][k])) for i in range(n) if float(ref[i]["time_s"]) <= 0.3
+                     for k in ANGLES), default=float("nan"))
         label = f"{acc:g}" if acc else f"1/{round(1/step)} s"
         status = s.get("status", "?")
-        if status == "unstable": dev = dcom = float("nan")
+        if status == "unstable": dev = early = float("nan")
         print(f"| {integ} | {label} | {status} | {float(s.get('real_time_factor', 'nan')):.2f} | {s.get('integrator_steps')} | "
-              f"{s.get('realizations')} | {dev:.3g} | {dcom:.3g} |")
+              f"{s.get('realizations')} | {early:.3g} | {dev:.3g} | {float(s.get('mean_speed_mps', 'nan')):.3f} |")
         sys.stdout.flush()
 
 if __name__ == "__main__":
