@@ -1,5 +1,9 @@
 # The bioloco library: one concept per file, folders by architecture layer.
 file(GLOB_RECURSE BIOLOCO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bioloco/*.cpp)
+# render/ (VTK scenes, charts, movies) is built only with VTK.
+if(NOT BIOLOCO_WITH_VTK)
+  list(FILTER BIOLOCO_SOURCES EXCLUDE REGEX "/bioloco/render/")
+endif()
 file(GLOB_RECURSE BIOLOCO_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bioloco/*.h)
 
 add_library(bioloco SHARED ${BIOLOCO_SOURCES} ${BIOLOCO_HEADERS})
@@ -15,6 +19,11 @@ target_compile_options(bioloco PRIVATE -Wall -Wextra -Wno-unused-parameter)
 # on NDEBUG: code that includes Simbody headers with -DNDEBUG (CMake's Release default) corrupts the heap in
 # System::realizeTopology(). Every target that links bioloco therefore compiles with NDEBUG undefined.
 target_compile_options(bioloco PUBLIC -UNDEBUG)
+if(BIOLOCO_WITH_VTK)
+  target_link_libraries(bioloco PRIVATE ${VTK_LIBRARIES})
+  target_compile_definitions(bioloco PUBLIC BIOLOCO_WITH_VTK=1)
+  vtk_module_autoinit(TARGETS bioloco MODULES ${VTK_LIBRARIES})
+endif()
 set_target_properties(bioloco PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 
 install(TARGETS bioloco EXPORT biolocoTargets
