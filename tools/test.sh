@@ -4,4 +4,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/setup.sh
 bash tools/build.sh
-ctest --test-dir build --output-on-failure --timeout 600 -j "$(nproc)"
+# Rendering tests need an X server even for offscreen VTK: use a virtual one when there is no display.
+runner=()
+if [ -z "${DISPLAY:-}" ] && command -v xvfb-run >/dev/null 2>&1; then
+  runner=(xvfb-run -a -s "-screen 0 1280x1024x24")
+fi
+"${runner[@]}" ctest --test-dir build --output-on-failure --timeout 600 -j "$(nproc)"
