@@ -245,6 +245,8 @@ TEST(ControllerOptimizer, KillAndResumeEqualsUninterruptedRun) {
     EXPECT_EQ(resumed.history[i].sigma, full.history[i].sigma);
   }
 
+  // Starting afresh over an existing run is refused.
+  EXPECT_THROW(ControllerOptimizer(testScenario(), quietOptions(dir, 1), synthetic).run(), InputError);
   // A checkpoint of another scenario is refused.
   ControllerOptimizerOptions other = quietOptions(dir, 1);
   other.resume = true;

@@ -37,5 +37,6 @@ struct Command {
 int runMtuExperiment(int argc, char** argv);
 int runMetabolics(int argc, char** argv);
 int runSimulate(int argc, char** argv);
+int runOptimize(int argc, char** argv);
 
 }  // namespace bioloco::cli

@@ -11,6 +11,8 @@ namespace {
 const bioloco::cli::Command kCommands[] = {
     {"simulate", "simulate a walker model with a reflex controller; writes time series and summary.yaml",
      bioloco::cli::runSimulate},
+    {"optimize", "optimize controller parameters of a scenario with CMA-ES (threads, checkpoints, --resume)",
+     bioloco::cli::runOptimize},
     {"mtu-experiment", "muscle experiments (activation step, twitch, force-length, quick release) on a muscle set",
      bioloco::cli::runMtuExperiment},
     {"metabolics", "metabolic energy rates for muscle states read from CSV (cross-checks)",

@@ -380,7 +380,6 @@ OptimizationResult ControllerOptimizer::run() {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   if (options_.out_dir.empty()) throw InputError("the optimizer needs an output folder");
-  fs::create_directories(options_.out_dir);
   const std::string checkpointPath = (fs::path(options_.out_dir) / "checkpoint.txt").string();
   const std::string bestPath = (fs::path(options_.out_dir) / "best_controller.yaml").string();
   const std::string historyPath = (fs::path(options_.out_dir) / "generations.csv").string();
@@ -405,8 +404,12 @@ OptimizationResult ControllerOptimizer::run() {
     log("[optimize] resuming at generation " + std::to_string(cp.generation) + " (" +
         std::to_string(cp.evaluations) + " evaluations, best cost " + fmt("%.6g", cp.best_cost) + ")");
   } else {
+    if (fs::exists(checkpointPath))
+      throw InputError(checkpointPath + ": the output folder already holds a run; continue it with --resume, or " +
+                       "choose another folder (or delete the checkpoint) to start afresh");
     es = std::make_unique<CmaEs>(cmaOptions, Eigen::VectorXd::Zero(n));
   }
+  fs::create_directories(options_.out_dir);
   const double wallBefore = cp.wall_time_s;
   const int firstGeneration = cp.generation;
 

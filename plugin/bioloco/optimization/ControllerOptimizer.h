@@ -80,7 +80,9 @@ using ControllerEvaluation = std::function<GaitObjectiveTerms(const Eigen::Vecto
 struct ControllerOptimizerOptions {
   std::string out_dir;           ///< checkpoint.txt, best_controller.yaml, generations.csv (created if missing)
   int threads = 1;               ///< evaluation threads; 0 = std::thread::hardware_concurrency()
-  bool resume = false;           ///< continue from out_dir/checkpoint.txt (error if missing)
+  /** Continue from out_dir/checkpoint.txt (InputError if missing). Without it, an existing checkpoint in
+   *  out_dir is an InputError, so a long run is never overwritten by mistake. */
+  bool resume = false;
   int max_generations = -1;      ///< ≥ 0 overrides the scenario's total
   /** Receives the progress and failure lines; default: stderr. */
   std::function<void(const std::string&)> log;
