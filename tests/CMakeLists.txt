@@ -18,3 +18,11 @@ add_test(NAME install_consumer
     -DWORK_DIR=${PROJECT_BINARY_DIR}/consumer_check
     -DCMAKE_GENERATOR=${CMAKE_GENERATOR}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_check.cmake)
+
+# Distributed optimization: 2 MPI ranks give the same result as 2 threads (Open MPI, --oversubscribe).
+if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
+  add_test(NAME optimize_mpi_matches_threads
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/optimization/mpi_matches_threads.sh
+      $<TARGET_FILE:bioloco_cli> ${MPIEXEC_EXECUTABLE} ${PROJECT_BINARY_DIR}/test_output/mpi)
+  set_tests_properties(optimize_mpi_matches_threads PROPERTIES TIMEOUT 300)
+endif()

@@ -376,6 +376,42 @@ ProvenanceEntry leaf(const std::string& k, const std::string& v) { return {k, v,
 
 }  // namespace
 
+GaitObjectiveTerms ControllerOptimizer::evaluateSample(const Eigen::VectorXd& x) const {
+  const Eigen::VectorXd p = physicalParameters(scenario_, x);
+  GaitObjectiveTerms t;
+  try {
+    t = evaluation_(p, controllerAt(scenario_, p));
+    if (!std::isfinite(t.cost) && !t.failed) {
+      t.failed = true;
+      t.message = "non-finite cost";
+    }
+  } catch (const std::exception& e) {
+    t = GaitObjectiveTerms();
+    t.failed = true;
+    t.status = "exception";
+    t.message = e.what();
+  } catch (...) {
+    t = GaitObjectiveTerms();
+    t.failed = true;
+    t.status = "exception";
+    t.message = "unknown exception";
+  }
+  if (t.failed) t.cost = scenario_.objective.failure_cost;
+  return t;
+}
+
+void ControllerOptimizer::evaluateSamples(const std::vector<Eigen::VectorXd>& xs, const std::vector<int>& indices,
+                                          int threads, std::vector<GaitObjectiveTerms>& terms) const {
+  std::atomic<std::size_t> next{0};
+  auto worker = [&]() {
+    for (std::size_t i = next++; i < indices.size(); i = next++) terms[indices[i]] = evaluateSample(xs[indices[i]]);
+  };
+  std::vector<std::thread> pool;
+  for (int i = 1; i < std::min<int>(threads, static_cast<int>(indices.size())); ++i) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+}
+
 OptimizationResult ControllerOptimizer::run() {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
@@ -459,36 +495,13 @@ OptimizationResult ControllerOptimizer::run() {
     const std::vector<Eigen::VectorXd> xs = es->ask();
     const int lambda = static_cast<int>(xs.size());
     std::vector<GaitObjectiveTerms> terms(lambda);
-    std::atomic<int> next{0};
-    auto worker = [&]() {
-      for (int k = next++; k < lambda; k = next++) {
-        const Eigen::VectorXd p = physicalParameters(scenario_, xs[k]);
-        GaitObjectiveTerms t;
-        try {
-          t = evaluation_(p, controllerAt(scenario_, p));
-          if (!std::isfinite(t.cost) && !t.failed) {
-            t.failed = true;
-            t.message = "non-finite cost";
-          }
-        } catch (const std::exception& e) {
-          t = GaitObjectiveTerms();
-          t.failed = true;
-          t.status = "exception";
-          t.message = e.what();
-        } catch (...) {
-          t = GaitObjectiveTerms();
-          t.failed = true;
-          t.status = "exception";
-          t.message = "unknown exception";
-        }
-        if (t.failed) t.cost = scenario_.objective.failure_cost;
-        terms[k] = std::move(t);
-      }
-    };
-    std::vector<std::thread> pool;
-    for (int i = 1; i < std::min(threads, lambda); ++i) pool.emplace_back(worker);
-    worker();
-    for (auto& t : pool) t.join();
+    if (options_.distribute) {
+      options_.distribute(xs, terms);
+    } else {
+      std::vector<int> all(lambda);
+      for (int k = 0; k < lambda; ++k) all[k] = k;
+      evaluateSamples(xs, all, threads, terms);
+    }
 
     std::vector<double> costs(lambda);
     int failures = 0;

@@ -86,6 +86,10 @@ struct ControllerOptimizerOptions {
   int max_generations = -1;      ///< ≥ 0 overrides the scenario's total
   /** Receives the progress and failure lines; default: stderr. */
   std::function<void(const std::string&)> log;
+  /** Evaluates a whole generation elsewhere (e.g. across MPI ranks, tools/bioloco/MpiGenerationEvaluator.cpp):
+   *  fills terms[k] for every sample xs[k] (normalized points). Unset: local threads. It must give each sample the
+   *  result evaluateSample() would, so runs stay identical whatever the distribution. */
+  std::function<void(const std::vector<Eigen::VectorXd>& xs, std::vector<GaitObjectiveTerms>& terms)> distribute;
 };
 
 /** One generation's record (generations.csv and the checkpoint). */
@@ -124,6 +128,12 @@ class ControllerOptimizer {
   /** Runs (or resumes) until max_generations or a CMA-ES stop rule. Throws InputError for a missing or
    *  mismatched checkpoint, std::runtime_error for I/O failures. */
   OptimizationResult run();
+
+  /** One sample: the terms of normalized point x (failures become the scenario's failure_cost). Thread-safe. */
+  GaitObjectiveTerms evaluateSample(const Eigen::VectorXd& x) const;
+  /** Samples xs[k] for k in `indices`, on `threads` local threads; results in terms[k]. */
+  void evaluateSamples(const std::vector<Eigen::VectorXd>& xs, const std::vector<int>& indices, int threads,
+                       std::vector<GaitObjectiveTerms>& terms) const;
 
   const OptimizationScenario& scenario() const { return scenario_; }
   CmaEsOptions cmaesOptions() const;
