@@ -28,7 +28,8 @@ endif()
 if(BIOLOCO_WITH_VTK)
   find_package(VTK COMPONENTS
     RenderingCore RenderingOpenGL2 RenderingFreeType InteractionStyle IOImage IOXML
-    ChartsCore ViewsContext2D RenderingContext2D RenderingContextOpenGL2 FiltersSources CommonColor)
+    ChartsCore ViewsContext2D RenderingContext2D RenderingContextOpenGL2 FiltersSources CommonColor
+    FiltersCore IOMovie IOOggTheora RenderingAnnotation)
   if(NOT VTK_FOUND)
     message(WARNING "VTK not found: rendering and plots are disabled")
     set(BIOLOCO_WITH_VTK OFF)

@@ -38,5 +38,8 @@ int runMtuExperiment(int argc, char** argv);
 int runMetabolics(int argc, char** argv);
 int runSimulate(int argc, char** argv);
 int runOptimize(int argc, char** argv);
+int runValidate(int argc, char** argv);
+int runRender(int argc, char** argv);
+int runExport(int argc, char** argv);
 
 }  // namespace bioloco::cli

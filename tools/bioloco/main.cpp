@@ -17,6 +17,9 @@ const bioloco::cli::Command kCommands[] = {
      bioloco::cli::runMtuExperiment},
     {"metabolics", "metabolic energy rates for muscle states read from CSV (cross-checks)",
      bioloco::cli::runMetabolics},
+    {"validate", "standard scores against human gait data; table.md/.csv and report.html with plots", bioloco::cli::runValidate},
+    {"render", "render a result with VTK: PNG frames, an Ogg/Theora movie or a gait-cycle filmstrip", bioloco::cli::runRender},
+    {"export", "export a result: ParaView time series (.pvd/.vtp), OpenSim coordinates (.mot) or muscle states (.sto)", bioloco::cli::runExport},
 };
 
 void usage(FILE* out) {

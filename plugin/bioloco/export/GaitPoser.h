@@ -1,0 +1,92 @@
+#pragma once
+/** @file
+ * Poses of a recorded gait: the model of a GaitResult is rebuilt, each coordinate is set from the time series
+ * (NAME_deg as a GH2010 inner angle, NAME_m as a position), the state is realized to Position and the body
+ * transforms give the 3-D points of segments, joints, contact points and MTU lines (MuscleAnchors.h), with the
+ * MTU activation, force and fiber length and the per-leg ground reaction force of that time.
+ *
+ * Segments: a polyline per body in Ground: the body origin (its proximal joint) to the farthest of its
+ * children's joints; a body without a distal joint (the HAT) ends at twice its COM offset (0.70 m for GH2010);
+ * a body with contact points (a foot) runs through them and its origin, ordered along the body x axis.
+ */
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Simbody.h>
+
+#include "bioloco/export/GaitResult.h"
+#include "bioloco/export/MuscleAnchors.h"
+#include "bioloco/model/MusculoskeletalModel.h"
+
+namespace bioloco {
+
+struct PoseSegment {
+  std::string body;
+  int leg = -1;                        ///< index into ModelDescription::legs, −1 for the trunk
+  std::vector<SimTK::Vec3> points;     ///< polyline in Ground (m)
+};
+struct PoseMtu {
+  std::string name;                    ///< e.g. "SOL_r"
+  int leg = -1;
+  SimTK::Vec3 origin, insertion;       ///< Ground (m)
+  double activation = 0, force_N = 0, fiber_length_norm = 0;
+};
+struct PosePoint {
+  std::string name;
+  int leg = -1;
+  SimTK::Vec3 position;
+};
+struct PoseGrf {
+  int leg = -1;
+  SimTK::Vec3 point;                   ///< mean of the foot's contact points on the ground (or of all of them)
+  SimTK::Vec3 force_N;
+};
+struct BodyPose {
+  double time_s = 0;
+  std::vector<PoseSegment> segments;
+  std::vector<PosePoint> joints;       ///< child body origins (hip, knee, ankle of each leg)
+  std::vector<PosePoint> contacts;
+  std::vector<PoseMtu> mtus;           ///< only MTU types with anchors
+  std::vector<PoseGrf> grfs;           ///< one per leg (zero force when the columns are absent)
+  SimTK::Vec3 com;                     ///< whole-body COM (from com_x_m/com_y_m, else computed)
+  SimTK::Vec3 pelvis;                  ///< origin of the root body (the hip point)
+};
+
+struct PoserOptions {
+  /** Rendering aid: leg k is drawn at z = +s/2 (first leg) or −s/2 (second); 0 keeps the model's planar z. */
+  double leg_separation_m = 0.0;
+  /** Rendering aid: MTU lines are moved this far towards +z beyond their leg (so they are seen over bones). */
+  double mtu_z_offset_m = 0.0;
+};
+
+class GaitPoser {
+ public:
+  /** Throws InputError when a model coordinate has no NAME_deg / NAME_m column. */
+  explicit GaitPoser(const GaitResult& result, PoserOptions options = {});
+  ~GaitPoser();
+  /** The pose at time t (time series linearly interpolated; clamped to its range). */
+  BodyPose poseAt(double t);
+  /** The pose of recorded row `row` (no interpolation). */
+  BodyPose poseOfRow(std::size_t row);
+  const MusculoskeletalModel& model() const { return *model_; }
+
+ private:
+  BodyPose pose(const std::vector<double>& row, double t);
+  double legZ(int leg) const;
+
+  const GaitResult& result_;
+  PoserOptions options_;
+  std::unique_ptr<MusculoskeletalModel> model_;
+  SimTK::State state_;
+  struct Coord { std::string name; std::size_t column; double scale; };
+  std::vector<Coord> coords_;
+  struct Mtu { std::string name; int leg; const MuscleAnchor* anchor; long a, f, l; };
+  std::vector<Mtu> mtus_;
+  std::vector<std::pair<long, long>> grf_columns_;   // per leg (x, y), −1 when absent
+  long com_x_ = -1, com_y_ = -1;
+  std::map<std::string, int> body_leg_;
+  std::vector<std::map<int, std::string>> leg_bodies_;   // per leg: LegSegment → body name
+};
+
+}  // namespace bioloco

@@ -1,0 +1,129 @@
+#include "bioloco/export/OpenSimExport.h"
+
+#include <cstdio>
+#include <sstream>
+
+#include "bioloco/io/AtomicFile.h"
+#include "bioloco/io/InputError.h"
+
+namespace bioloco {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+}
+
+std::string OpenSimTable::toString() const {
+  std::ostringstream o;
+  o << name << "\nversion=1\nnRows=" << rows.size() << "\nnColumns=" << columns.size()
+    << "\ninDegrees=" << (in_degrees ? "yes" : "no") << "\nendheader\n";
+  for (std::size_t c = 0; c < columns.size(); ++c) o << (c ? "\t" : "") << columns[c];
+  o << "\n";
+  char buf[64];
+  for (const auto& r : rows) {
+    for (std::size_t c = 0; c < r.size(); ++c) {
+      std::snprintf(buf, sizeof buf, "%.10g", r[c] == 0 ? 0.0 : r[c]);  // no "-0"
+      o << (c ? "\t" : "") << buf;
+    }
+    o << "\n";
+  }
+  return o.str();
+}
+
+OpenSimTable openSimCoordinates(const GaitResult& result) {
+  OpenSimTable t;
+  t.name = result.model.name + "_coordinates";
+  t.in_degrees = true;
+  t.columns.push_back("time");
+  struct Src { std::size_t column; double offset, sign, scale; };
+  std::vector<Src> src;
+  for (const auto& c : result.model.coordinates) {
+    const std::string col = c.name + (c.rotational ? "_deg" : "_m");
+    // Inner angle in the table is in degrees (rotational): q_deg = (φ_deg − offset_deg)/sign.
+    src.push_back({result.table.column(col), c.rotational ? c.offset * 180.0 / kPi : c.offset, c.sign, 1.0});
+    t.columns.push_back(c.clinical_name.empty() ? c.name : c.clinical_name);
+  }
+  for (std::size_t r = 0; r < result.table.rows(); ++r) {
+    std::vector<double> row{result.table.at(r, 0)};
+    for (const auto& s : src) row.push_back((result.table.at(r, s.column) - s.offset) / s.sign);
+    t.rows.push_back(std::move(row));
+  }
+  return t;
+}
+
+OpenSimTable openSimMuscleStates(const GaitResult& result) {
+  OpenSimTable t;
+  t.name = result.model.name + "_muscle_states";
+  t.columns.push_back("time");
+  struct Src { std::size_t a, l, f; double lopt; };
+  std::vector<Src> src;
+  for (const auto& L : result.model.legs) {
+    std::vector<std::string> types = L.muscles;
+    if (types.empty())
+      for (const auto& m : result.model.muscle_set.muscles) types.push_back(m.name);
+    for (const auto& type : types) {
+      const std::string n = type + L.suffix;
+      double lopt = 0;
+      for (const auto& m : result.model.muscle_set.muscles)
+        if (m.name == type) lopt = m.optimal_fiber_length_m;
+      src.push_back({result.table.column(n + "_a"), result.table.column(n + "_lCE_norm"), result.table.column(n + "_F_N"), lopt});
+      for (const char* q : {"activation", "fiber_length", "normalized_fiber_length", "tendon_force"})
+        t.columns.push_back("/forceset/" + n + "/" + q);
+    }
+  }
+  for (std::size_t r = 0; r < result.table.rows(); ++r) {
+    std::vector<double> row{result.table.at(r, 0)};
+    for (const auto& s : src) {
+      const double l = result.table.at(r, s.l);
+      row.insert(row.end(), {result.table.at(r, s.a), l * s.lopt, l, result.table.at(r, s.f)});
+    }
+    t.rows.push_back(std::move(row));
+  }
+  return t;
+}
+
+OpenSimTable parseOpenSimStorage(const std::string& text, const std::string& source_name) {
+  OpenSimTable t;
+  std::istringstream in(text);
+  std::string line;
+  int lineno = 0;
+  bool header = true;
+  while (std::getline(in, line)) {
+    ++lineno;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (header) {
+      if (lineno == 1 && line.find('=') == std::string::npos) t.name = line;
+      if (line == "inDegrees=yes") t.in_degrees = true;
+      if (line == "endheader") header = false;
+      continue;
+    }
+    if (t.columns.empty()) {
+      std::istringstream f(line);
+      std::string c;
+      while (std::getline(f, c, '\t')) t.columns.push_back(c);
+      continue;
+    }
+    if (line.empty()) continue;
+    std::vector<double> row;
+    std::istringstream f(line);
+    std::string cell;
+    while (std::getline(f, cell, '\t')) {
+      char* end = nullptr;
+      row.push_back(std::strtod(cell.c_str(), &end));
+      if (end == cell.c_str()) throw InputError(source_name + ":" + std::to_string(lineno) + ": not a number '" + cell + "'");
+    }
+    if (row.size() != t.columns.size())
+      throw InputError(source_name + ":" + std::to_string(lineno) + ": " + std::to_string(row.size()) + " cells, " +
+                       std::to_string(t.columns.size()) + " columns");
+    t.rows.push_back(std::move(row));
+  }
+  if (header) throw InputError(source_name + ": no 'endheader' line");
+  return t;
+}
+
+void writeOpenSimFile(const GaitResult& result, const std::string& format, const std::string& path) {
+  if (format == "mot") writeFileAtomically(path, openSimCoordinates(result).toString());
+  else if (format == "sto") writeFileAtomically(path, openSimMuscleStates(result).toString());
+  else throw InputError("unknown OpenSim format '" + format + "' (mot, sto)");
+}
+
+}  // namespace bioloco

@@ -1,0 +1,41 @@
+#pragma once
+/** @file
+ * OpenSim storage files of a GaitResult (the format OpenSim 4's STOFileAdapter and TimeSeriesTable read:
+ * a header of `key=value` lines ended by `endheader`, then a tab-separated column-label line and rows).
+ *
+ * `.mot` (coordinates): `time` and, per model coordinate, its `clinical_name` (OpenSim gait-model name) with the
+ * raw mobilizer q: q = (φ − offset)/sign from the coordinate's map φ = offset + sign·q, in degrees for rotational
+ * coordinates (`inDegrees=yes`) and metres for translations. For models/gh2010_walker.yaml this is
+ *   pelvis_tilt = −trunk_pitch, hip_flexion = 180 − φ_hip, knee_angle = −(180 − φ_knee) (negative in flexion),
+ *   ankle_angle = 90 − φ_ankle (dorsiflexion positive), pelvis_tx/ty unchanged (m).
+ * A coordinate without a clinical_name keeps its bioloco name.
+ *
+ * `.sto` (muscle states, `inDegrees=no`): `time` and per MTU `/forceset/NAME/activation`,
+ * `/forceset/NAME/fiber_length` (m, lCE/lopt × lopt), `/forceset/NAME/normalized_fiber_length` and
+ * `/forceset/NAME/tendon_force` (N), the OpenSim 4 state/output path style.
+ */
+#include <string>
+
+#include "bioloco/export/GaitResult.h"
+
+namespace bioloco {
+
+/** OpenSim column names and values of the .mot and .sto tables (also used by tests). */
+struct OpenSimTable {
+  std::string name;
+  bool in_degrees = false;
+  std::vector<std::string> columns;   ///< "time" first
+  std::vector<std::vector<double>> rows;
+  /** The storage-file text. */
+  std::string toString() const;
+};
+
+OpenSimTable openSimCoordinates(const GaitResult& result);
+OpenSimTable openSimMuscleStates(const GaitResult& result);
+/** Parses a storage file written by toString() (or OpenSim); throws InputError on malformed text. */
+OpenSimTable parseOpenSimStorage(const std::string& text, const std::string& source_name);
+
+/** Writes `result`'s .mot or .sto (chosen by `format`: "mot" | "sto") atomically to `path`. */
+void writeOpenSimFile(const GaitResult& result, const std::string& format, const std::string& path);
+
+}  // namespace bioloco

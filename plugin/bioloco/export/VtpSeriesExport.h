@@ -1,0 +1,26 @@
+#pragma once
+/** @file
+ * A ParaView time series of a GaitResult: `NAME.pvd` (a VTK Collection listing one dataset per frame with its
+ * time) and `NAME_frames/frame_NNNNN.vtp` (XML PolyData, ASCII), written without VTK so that exports also work in
+ * builds without it. Each frame holds, in Ground coordinates (m, planar model: z = 0):
+ *   points: segment polyline points, then contact points, then MTU origin/insertion pairs;
+ *   Verts: one per contact point; Lines: one polyline per body segment, then one 2-point line per MTU;
+ *   PointData: `activation`, `force_N`, `fiber_length_norm` (0 on segment and contact points);
+ *   CellData: `kind` (0 contact point, 1 segment, 2 MTU) and `activation`, `force_N` (MTU cells);
+ *   FieldData: `TimeValue` (s).
+ * Open NAME.pvd in ParaView; color by `activation` and press Play.
+ */
+#include <string>
+
+#include "bioloco/export/GaitPoser.h"
+
+namespace bioloco {
+
+/** The .vtp text of one pose. */
+std::string vtpOfPose(const BodyPose& pose);
+
+/** Writes PATH (a .pvd file) and its frame folder (PATH without .pvd + "_frames/"), every file atomically, one
+ *  frame per recorded row (every `stride`-th row). Returns the number of frames. */
+int writeVtpSeries(const GaitResult& result, const std::string& pvd_path, int stride = 1);
+
+}  // namespace bioloco

@@ -1,0 +1,163 @@
+#include "bioloco/render/GaitRendering.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <stdexcept>
+
+#include <vtkImageData.h>
+#include <vtkOggTheoraWriter.h>
+#include <vtkSmartPointer.h>
+
+#include "bioloco/export/GaitCycle.h"
+#include "bioloco/io/InputError.h"
+#include "bioloco/render/DisplayGuard.h"
+
+namespace bioloco {
+
+namespace {
+
+std::size_t columnOf(const GaitResult& r, const std::string& name) {
+  const auto& c = r.table.columns();
+  const auto it = std::find(c.begin(), c.end(), name);
+  return it == c.end() ? std::size_t(-1) : std::size_t(it - c.begin());
+}
+
+SceneOptions sceneOptions(const GaitResult& r, int w, int h, bool grf, bool trail) {
+  SceneOptions s;
+  s.width = w, s.height = h, s.grf_arrows = grf, s.com_trail = trail;
+  s.body_weight_N = r.model.totalMass() * std::abs(r.model.gravity_mps2[1] != 0 ? r.model.gravity_mps2[1] : 9.81);
+  s.ground_height_m = r.model.contact ? r.model.contact->ground_height_m : 0.0;
+  // Grid over the walked range: pelvis x of the record, with margins.
+  const std::size_t px = columnOf(r, "pelvis_tx_m") != std::size_t(-1) ? columnOf(r, "pelvis_tx_m") : columnOf(r, "com_x_m");
+  double lo = 0, hi = 0;
+  if (px != std::size_t(-1))
+    for (std::size_t i = 0; i < r.table.rows(); ++i) lo = std::min(lo, r.table.at(i, px)), hi = std::max(hi, r.table.at(i, px));
+  s.grid_x_min_m = std::floor(lo) - 3, s.grid_x_max_m = std::ceil(hi) + 4;
+  return s;
+}
+
+/** Drives a scene over the time range, calling `sink` after each frame is drawn. */
+RenderStats animate(const GaitResult& r, const RenderOptions& o, const std::function<void(GaitScene&, int)>& sink) {
+  if (!(o.fps > 0) || o.fps > 1000) throw InputError("fps must be in (0, 1000]");
+  if (o.width < 16 || o.height < 16) throw InputError("image size must be at least 16 x 16");
+  const auto t_start = std::chrono::steady_clock::now();
+  PoserOptions po;
+  po.leg_separation_m = o.leg_separation_m;
+  po.mtu_z_offset_m = 0.04;
+  GaitPoser poser(r, po);
+  const double t0 = o.start_s >= 0 ? std::max(o.start_s, r.startTime()) : r.startTime();
+  const double t1 = o.end_s >= 0 ? std::min(o.end_s, r.endTime()) : r.endTime();
+  if (!(t1 >= t0)) throw InputError("empty time range");
+  const int n = int(std::floor((t1 - t0) * o.fps + 1e-9)) + 1;
+  // Extent of the walk, for the fixed side camera.
+  double x_min = 1e300, x_max = -1e300;
+  std::vector<SimTK::Vec3> trail;
+  for (std::size_t i = 0; i < r.table.rows(); ++i) {
+    const double t = r.table.at(i, 0);
+    if (t < t0 - 1e-9 || t > t1 + 1e-9) continue;
+    const BodyPose p = poser.poseOfRow(i);
+    x_min = std::min(x_min, p.com[0]), x_max = std::max(x_max, p.com[0]);
+  }
+  if (x_min > x_max) x_min = x_max = 0;
+  RenderWatchdog watchdog(o.watchdog_s, "rendering (first frame: opening the X display)");
+  GaitScene scene(sceneOptions(r, o.width, o.height, o.grf_arrows, o.com_trail));
+  for (int k = 0; k < n; ++k) {
+    const double t = t0 + k / o.fps;
+    const BodyPose p = poser.poseAt(t);
+    scene.clearPoses();
+    scene.addPose(p);
+    if (o.com_trail) {
+      trail.push_back(p.com + SimTK::Vec3(0, 0, 0.0));
+      scene.setComTrail(trail);
+    }
+    char label[64];
+    std::snprintf(label, sizeof label, "t = %.2f s", t);
+    scene.setLabel(label);
+    scene.setCamera(o.camera, p.com, x_min, x_max);
+    sink(scene, k);
+    watchdog.pet();
+  }
+  RenderStats s;
+  s.frames = n;
+  s.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  return s;
+}
+
+}  // namespace
+
+RenderStats renderFrames(const GaitResult& r, const std::string& dir, const RenderOptions& o) {
+  requireDisplay();
+  std::filesystem::create_directories(dir);
+  return animate(r, o, [&](GaitScene& scene, int k) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%05d.png", k);
+    scene.writePng((std::filesystem::path(dir) / name).string());
+  });
+}
+
+RenderStats renderMovie(const GaitResult& r, const std::string& path, const RenderOptions& o) {
+  requireDisplay();
+  namespace fs = std::filesystem;
+  const fs::path out(path);
+  if (!out.parent_path().empty()) fs::create_directories(out.parent_path());
+  const fs::path tmp = out.parent_path() / ("." + out.filename().string() + ".partial.ogv");
+  // Theora encodes frames in 16-pixel blocks: keep the size even (the writer pads the rest).
+  RenderOptions even = o;
+  even.width -= even.width % 2, even.height -= even.height % 2;
+  auto writer = vtkSmartPointer<vtkOggTheoraWriter>::New();
+  writer->SetFileName(tmp.c_str());
+  writer->SetRate(std::max(1, int(std::lround(o.fps))));
+  writer->SetQuality(2);   // 0 low .. 2 high
+  writer->SetSubsampling(0);
+  bool started = false;
+  RenderStats s;
+  try {
+    s = animate(r, even, [&](GaitScene& scene, int) {
+      vtkImageData* img = scene.capture();
+      writer->SetInputData(img);
+      if (!started) writer->Start(), started = true;
+      writer->Write();
+      if (writer->GetError()) throw std::runtime_error("vtkOggTheoraWriter failed writing " + tmp.string());
+    });
+    if (started) writer->End();
+  } catch (...) {
+    std::error_code ec;
+    fs::remove(tmp, ec);
+    throw;
+  }
+  fs::rename(tmp, out);
+  return s;
+}
+
+std::pair<double, double> renderFilmstrip(const GaitResult& r, const std::string& png, const FilmstripOptions& o) {
+  requireDisplay();
+  if (o.poses < 1) throw InputError("filmstrip needs at least one pose");
+  const auto cycle = lastGaitCycle(r, o.leg);
+  PoserOptions po;
+  po.leg_separation_m = 0.2;
+  po.mtu_z_offset_m = 0.04;
+  GaitPoser poser(r, po);
+  RenderWatchdog watchdog(60, "rendering the filmstrip (opening the X display)");
+  SceneOptions so = sceneOptions(r, o.width, o.height, true, false);
+  so.time_label = true;
+  so.grid_x_min_m = -1.5, so.grid_x_max_m = o.spacing_m * o.poses + 1.0;
+  GaitScene scene(so);
+  const double dt = (cycle.second - cycle.first) / o.poses;
+  for (int k = 0; k < o.poses; ++k) {
+    const BodyPose p = poser.poseAt(cycle.first + k * dt);
+    scene.addPose(p, SimTK::Vec3(k * o.spacing_m - p.com[0], 0, 0));
+  }
+  char label[128];
+  std::snprintf(label, sizeof label, "gait cycle %.2f-%.2f s (%d poses, every %.0f ms; legs: right light, left dark)",
+                cycle.first, cycle.second, o.poses, dt * 1000);
+  scene.setLabel(label);
+  scene.setCamera(CameraMode::Side, SimTK::Vec3(0), -0.2, (o.poses - 1) * o.spacing_m + 0.2);
+  scene.writePng(png);
+  return cycle;
+}
+
+}  // namespace bioloco
