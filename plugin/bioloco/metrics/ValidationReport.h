@@ -1,0 +1,63 @@
+#pragma once
+/** @file
+ * `bioloco validate`: scores `bioloco simulate` results (folders with timeseries.csv and summary.yaml) against
+ * human reference curves (HumanReference.h) with the standard score (StandardScore.h), and writes a report:
+ *   OUT/table.md, OUT/table.csv        one row per result (md rounded to 2 decimals like the paper; csv %.17g)
+ *   OUT/report.html                    one self-contained page: the tables and the plots as base64 data URIs
+ *   OUT/<result>_cycles.csv            the simulated 101-point mean/SD curves, reference format + activations
+ *   OUT/<result>_{angles,moments,activations}.png   (with VTK and a display; else a warning and no images)
+ *
+ * Simulated quantities (signs as the reference): angles `hip_flexion_r_deg`, `knee_flexion_r_deg`,
+ * `ankle_dorsiflexion_r_deg`; moments = (`<joint>_r_muscle_torque_Nm` + `<joint>_r_limit_torque_Nm`) / body
+ * mass, i.e. the net internal joint moment that inverse dynamics gives for a human (the soft limits stand for
+ * ligaments and other passive structures), or the muscle torque only (`net_moments = false`); both columns are
+ * + for hip extension, knee extension, ankle plantarflexion. Body mass: `mass_kg`, else the total mass of the
+ * model file named in summary.yaml (`model:`, resolved against the working directory).
+ */
+#include <array>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "bioloco/metrics/GaitCycles.h"
+#include "bioloco/metrics/HumanReference.h"
+#include "bioloco/metrics/StandardScore.h"
+
+namespace bioloco {
+
+struct ValidationOptions {
+  std::string reference = "auto";  ///< name, .csv path, or auto (nearest speed; walk or run by flight phases)
+  std::string reference_dir;       ///< "" = defaultReferenceDir()
+  GaitCycleOptions cycles;
+  StandardScoreOptions score;
+  bool net_moments = true;
+  double mass_kg = 0;              ///< > 0 overrides the model's mass
+  bool plots = true;
+  double run_flight_fraction = 0.02;  ///< auto: a result with more flight (both feet unloaded) is running
+};
+
+struct ResultValidation {
+  std::string name, dir, model;
+  double mean_speed_mps = 0, mass_kg = 0, flight_fraction = 0, cycle_duration_s = 0;
+  std::string gait;  ///< "walk" or "run" (from flight phases)
+  std::string status;
+  int cycles = 0, dropped_cycles = 0;
+  HumanReference reference;
+  std::array<CycleCurve, 3> angle_deg, moment_Nm_per_kg;       ///< hip, knee, ankle
+  std::vector<std::pair<std::string, CycleCurve>> activations;  ///< MTU name (without leg suffix), a (0..1)
+  GaitScores scores;
+};
+
+/** Reads and scores one result folder; throws InputError on missing files or columns, or no cycle. */
+ResultValidation validateResult(const std::string& dir, const ValidationOptions& options);
+
+struct ReportOutput {
+  std::vector<std::string> files;     ///< paths written
+  std::vector<std::string> warnings;  ///< e.g. no display: plots skipped
+};
+
+/** Writes the report of `results` (names made unique) into `out_dir` (created). */
+ReportOutput writeValidationReport(std::vector<ResultValidation>& results, const ValidationOptions& options,
+                                   const std::string& out_dir);
+
+}  // namespace bioloco
