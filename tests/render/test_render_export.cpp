@@ -25,23 +25,15 @@
 #include "bioloco/render/PngImage.h"
 #endif
 
+#include "../support/TestFiles.h"
+
 namespace bioloco {
 namespace {
 
 namespace fs = std::filesystem;
-std::string src(const std::string& rel) { return std::string(BIOLOCO_SOURCE_DIR) + "/" + rel; }
-std::string read(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
-std::string outDir(const std::string& name) {
-  const std::string d = std::string(BIOLOCO_BINARY_DIR) + "/test_output/render_export/" + name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+std::string src(const std::string& rel) { return test::sourcePath(rel); }
+std::string read(const std::string& path) { return test::readFile(path); }
+std::string outDir(const std::string& name) { return test::freshOutputDir("render_export/" + name); }
 
 /** A 0.6 s result of the shipped walker, written once like `bioloco simulate` does. */
 class RenderExport : public ::testing::Test {

@@ -7,24 +7,15 @@
 #include <sstream>
 
 #include "bioloco/io/InputError.h"
+#include "../support/TestFiles.h"
 #include "bioloco/simulation/GaitSimulation.h"
 
 namespace bioloco {
 namespace {
 
-std::string src(const std::string& rel) { return std::string(BIOLOCO_SOURCE_DIR) + "/" + rel; }
-std::string read(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
-std::string tmpDir(const std::string& name) {
-  const std::string d = std::string(BIOLOCO_BINARY_DIR) + "/test_output/" + name;
-  std::filesystem::remove_all(d);
-  std::filesystem::create_directories(d);
-  return d;
-}
+std::string src(const std::string& rel) { return test::sourcePath(rel); }
+std::string read(const std::string& path) { return test::readFile(path); }
+std::string tmpDir(const std::string& name) { return test::freshOutputDir(name); }
 
 TEST(GaitSimulation, ShippedWalkerStartsWalkingWithFiniteEnergetics) {
   const GaitSimulation sim(src("models/gh2010_walker.yaml"), src("models/controllers/gh2010_walk.yaml"));
