@@ -59,6 +59,7 @@ std::string yamlSummary(const SimulationSummary& s, const std::string& model, co
     << "wall_time_s: " << s.wall_time_s << "\n"
     << "real_time_factor: " << s.real_time_factor << "\n"
     << "integrator_steps: " << s.integrator_steps << "\n"
+    << "integrator_steps_attempted: " << s.integrator_steps_attempted << "\n"
     << "realizations: " << s.realizations << "\n";
   return y.str();
 }

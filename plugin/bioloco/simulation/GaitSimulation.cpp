@@ -337,6 +337,7 @@ SimulationSummary GaitSimulation::run(const SimulationOptions& o, CsvTable* ts) 
     sum.stride_time_s = (rightTouchdowns.back() - rightTouchdowns.front()) / (rightTouchdowns.size() - 1);
   sum.integrator_steps = integ->getNumStepsTaken();
   sum.realizations = integ->getNumRealizations();
+  sum.integrator_steps_attempted = integ->getNumStepsAttempted();
   sum.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   sum.real_time_factor = sum.wall_time_s > 0 ? sum.simulated_time_s / sum.wall_time_s : 0;
   return sum;

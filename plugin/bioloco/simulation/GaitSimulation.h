@@ -70,6 +70,7 @@ struct SimulationSummary {
   double wall_time_s = 0;
   double real_time_factor = 0;      ///< simulated / wall
   long long integrator_steps = 0, realizations = 0;
+  long long integrator_steps_attempted = 0;  ///< including rejected steps
 };
 
 class GaitSimulation {
