@@ -33,6 +33,12 @@ TEST(GaitSimulation, ShippedWalkerStartsWalkingWithFiniteEnergetics) {
   EXPECT_GT(s.cost_of_transport_J_per_kg_m, 1.0);
   EXPECT_LT(s.cost_of_transport_J_per_kg_m, 20.0);
   EXPECT_EQ(ts.rows(), 61u);
+  // Sampled statistics for the optimizer's task and effort terms.
+  EXPECT_GT(s.trunk_lean_squared_mean_rad2, s.trunk_lean_mean_rad * s.trunk_lean_mean_rad - 1e-15);
+  EXPECT_LT(std::abs(s.trunk_lean_mean_rad), 0.5);
+  EXPECT_GT(s.head_acceleration_squared_mean, 0.0);
+  EXPECT_GT(s.muscle_torque_squared_mean, 100.0);
+  EXPECT_GT(s.activation_squared_mean, 16 * 0.01 * 0.01);
   // The time series carries the phases and the ground reaction forces: the stance foot bears weight.
   double maxGrf = 0;
   for (std::size_t i = 0; i < ts.rows(); ++i)

@@ -10,13 +10,13 @@
 namespace bioloco::cli {
 
 namespace {
-constexpr int kTermFields = 13;
+constexpr int kTermFields = 15;
 
 void pack(const GaitObjectiveTerms& t, double* f) {
   const double status = t.status == "ok" ? 0 : t.status == "fell" ? 1 : t.status == "unstable" ? 2 : 3;
   const double v[kTermFields] = {t.speed, t.fall, t.effort, t.cot, t.cost, t.failed ? 1.0 : 0.0, status,
                                  t.mean_speed_mps, t.simulated_time_s, t.J_M_W, t.J_L_N2m2, t.cost_of_transport,
-                                 1.0 /* filled */};
+                                 t.upright, t.head, 1.0 /* filled */};
   std::copy(v, v + kTermFields, f);
 }
 
@@ -29,6 +29,7 @@ GaitObjectiveTerms unpack(const double* f) {
   if (t.failed) t.message = "failed on another MPI rank (see that rank's log)";
   t.mean_speed_mps = f[7], t.simulated_time_s = f[8], t.J_M_W = f[9], t.J_L_N2m2 = f[10];
   t.cost_of_transport = f[11];
+  t.upright = f[12], t.head = f[13];
   return t;
 }
 

@@ -87,7 +87,8 @@ OptimizationScenario parse(const YamlNode& root, const std::string& base_dir) {
   s.simulation.record_interval_s = 0;
 
   const YamlNode ob = root["objective"];
-  ob.expectKeys({"target_speed_mps"}, {"w_speed", "w_fall", "w_effort", "w_M", "w_L", "w_cot", "failure_cost"});
+  ob.expectKeys({"target_speed_mps"}, {"w_speed", "w_fall", "w_effort", "w_M", "w_L", "w_cot", "failure_cost",
+                                       "w_upright", "upright_target_deg", "w_head", "effort_model"});
   GaitObjectiveWeights& w = s.objective;
   w.target_speed_mps = ob.getDouble("target_speed_mps", Range::closed(-10, 10));
   w.w_speed = ob.getDouble("w_speed", w.w_speed, Range::nonNegative());
@@ -100,6 +101,15 @@ OptimizationScenario parse(const YamlNode& root, const std::string& base_dir) {
   w.w_L = ob.getDouble("w_L", w.w_L, Range::nonNegative());
   w.w_cot = ob.getDouble("w_cot", w.w_cot, Range::nonNegative());
   w.failure_cost = ob.getDouble("failure_cost", w.failure_cost, Range::positive());
+  w.w_upright = ob.getDouble("w_upright", w.w_upright, Range::nonNegative());
+  w.upright_target_rad = ob.getDouble("upright_target_deg", 0.0, Range::closed(-45, 45)) * 3.14159265358979323846 / 180;
+  w.w_head = ob.getDouble("w_head", w.w_head, Range::nonNegative());
+  if (ob.has("effort_model")) {
+    const std::string m = ob.getChoice("effort_model", {"metabolic", "torque", "activation"});
+    w.effort_model = m == "torque"       ? GaitObjectiveWeights::EffortModel::SquaredTorque
+                     : m == "activation" ? GaitObjectiveWeights::EffortModel::SquaredActivation
+                                         : GaitObjectiveWeights::EffortModel::Metabolic;
+  }
 
   const YamlNode cm = root["cmaes"];
   cm.expectKeys({}, {"population_size", "max_generations", "seed", "sigma", "bounds"});
@@ -270,7 +280,7 @@ std::string writeCheckpoint(const Checkpoint& c) {
   o << "best_terms " << g17(t.speed) << " " << g17(t.fall) << " " << g17(t.effort) << " " << g17(t.cot) << " "
     << g17(t.cost) << " " << (t.failed ? 1 : 0) << " " << g17(t.mean_speed_mps) << " " << g17(t.simulated_time_s)
     << " " << g17(t.J_M_W) << " " << g17(t.J_L_N2m2) << " " << g17(t.cost_of_transport) << " "
-    << (t.status.empty() ? "-" : t.status) << "\n";
+    << (t.status.empty() ? "-" : t.status) << " " << g17(t.upright) << " " << g17(t.head) << "\n";
   o << "history " << c.history.size() << "\n";
   for (const auto& h : c.history)
     o << h.generation << " " << h.evaluations << " " << g17(h.best_cost) << " " << g17(h.generation_best) << " "
@@ -340,6 +350,9 @@ Checkpoint readCheckpoint(const std::string& path) {
     t.cost_of_transport = readDouble(ls);
     ls >> t.status;
     if (t.status == "-") t.status.clear();
+    // Upright and head terms were added later: optional, so older checkpoints still resume.
+    double upright = 0, head = 0;
+    if (ls >> upright >> head) t.upright = upright, t.head = head;
   }
   std::size_t nh = 0;
   expect("history") >> nh;
@@ -470,7 +483,8 @@ OptimizationResult ControllerOptimizer::run() {
         leaf("cost", formatDoubleExact(t.cost)),
         {"terms", "",
          {leaf("speed", formatDoubleExact(t.speed)), leaf("fall", formatDoubleExact(t.fall)),
-          leaf("effort", formatDoubleExact(t.effort)), leaf("cot", formatDoubleExact(t.cot))}},
+          leaf("effort", formatDoubleExact(t.effort)), leaf("cot", formatDoubleExact(t.cot)),
+          leaf("upright", formatDoubleExact(t.upright)), leaf("head", formatDoubleExact(t.head))}},
         leaf("status", t.failed ? "failed" : t.status),
         leaf("mean_speed_mps", formatDoubleExact(t.mean_speed_mps)),
         leaf("simulated_time_s", formatDoubleExact(t.simulated_time_s)),

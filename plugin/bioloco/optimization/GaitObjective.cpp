@@ -25,7 +25,13 @@ GaitObjectiveTerms GaitObjective::evaluate(const SimulationSummary& s) const {
   t.mean_speed_mps = s.mean_speed_mps;
   t.simulated_time_s = s.simulated_time_s;
   const double T = s.simulated_time_s;
-  t.J_M_W = T > 0 ? (s.metabolic_energy_J + s.basal_energy_J) / T : 0.0;
+  switch (weights_.effort_model) {
+    case GaitObjectiveWeights::EffortModel::Metabolic:
+      t.J_M_W = T > 0 ? (s.metabolic_energy_J + s.basal_energy_J) / T : 0.0;
+      break;
+    case GaitObjectiveWeights::EffortModel::SquaredTorque: t.J_M_W = s.muscle_torque_squared_mean; break;
+    case GaitObjectiveWeights::EffortModel::SquaredActivation: t.J_M_W = s.activation_squared_mean; break;
+  }
   t.J_L_N2m2 = s.limit_torque_squared_mean;
   t.cost_of_transport = s.cost_of_transport_J_per_kg_m;
   const double dv = s.mean_speed_mps - weights_.target_speed_mps;
@@ -33,7 +39,11 @@ GaitObjectiveTerms GaitObjective::evaluate(const SimulationSummary& s) const {
   t.fall = s.fell ? weights_.w_fall * std::max(0.0, duration_s_ - s.fall_time_s) : 0.0;
   t.effort = w_e_ * (weights_.w_M * t.J_M_W + weights_.w_L * t.J_L_N2m2);
   t.cot = weights_.w_cot != 0 ? weights_.w_cot * t.cost_of_transport : 0.0;
-  t.cost = t.speed + t.fall + t.effort + t.cot;
+  const double th = weights_.upright_target_rad;
+  const double leanError2 = s.trunk_lean_squared_mean_rad2 - 2 * th * s.trunk_lean_mean_rad + th * th;
+  t.upright = weights_.w_upright != 0 ? weights_.w_upright * std::max(0.0, leanError2) * T : 0.0;
+  t.head = weights_.w_head != 0 ? weights_.w_head * s.head_acceleration_squared_mean * T : 0.0;
+  t.cost = t.speed + t.fall + t.effort + t.cot + t.upright + t.head;
   if (!std::isfinite(t.cost)) {
     GaitObjectiveTerms f = failure(s.status, "non-finite objective term");
     f.mean_speed_mps = t.mean_speed_mps;

@@ -22,6 +22,15 @@
  *                                                   term (non-sagittal torques) has no DOF in the planar
  *                                                   walker and is left out.
  *   J_cot    = w_cot · CoT                           optional cost of transport (J/(kg·m)); w_cot = 0 by default.
+ *   J_upright = w_upright · mean((Θ − Θ*)²) · T_sim  upper-body orientation: Θ the trunk lean (rad, forward +)
+ *                                                   sampled every 10 ms, Θ* the target (scenario
+ *                                                   upright_target_deg, default 0); w_upright per rad² per s.
+ *   J_head   = w_head · mean(|a_head|²) · T_sim      head stability (Wang et al. 2010): the head point's
+ *                                                   acceleration (m/s²) sampled every 10 ms; per m²/s⁴ per s.
+ *
+ * Effort models (`effort_model`, §6.2 of the paper): `metabolic` (default, J_M as above), `torque` (J_M replaced
+ * by the mean of Σ τ² over the sagittal hip, knee and ankle muscle torques, N²·m²; the paper uses w_M = 5) and
+ * `activation` (J_M replaced by the mean of Σ a² over the MTUs; the paper uses w_M = 60000).
  *
  * The return value of evaluate() is the cost to MINIMIZE. A failed evaluation (summary status "unstable", an
  * exception, or a non-finite term) gets `failure_cost`, a large finite number, so CMA-ES ranks it last.
@@ -43,12 +52,17 @@ struct GaitObjectiveWeights {
   double w_M = 100;                 ///< metabolic weight inside J_effort (paper)
   double w_L = 0.5;                 ///< soft-limit torque weight inside J_effort (paper)
   double w_cot = 0;                 ///< per J/(kg·m)
+  double w_upright = 0;             ///< per rad² per simulated s (upper-body orientation)
+  double upright_target_rad = 0;    ///< Θ* (rad, forward lean +)
+  double w_head = 0;                ///< per (m/s²)² per simulated s (head stability)
+  /** What J_M measures: metabolic energy rate (paper default), squared sagittal torques, squared activations. */
+  enum class EffortModel { Metabolic, SquaredTorque, SquaredActivation } effort_model = EffortModel::Metabolic;
   double failure_cost = 1e9;        ///< cost of a failed evaluation (finite)
 };
 
 /** The terms of one evaluation (cost units), their sum, and what went wrong if anything. */
 struct GaitObjectiveTerms {
-  double speed = 0, fall = 0, effort = 0, cot = 0;
+  double speed = 0, fall = 0, effort = 0, cot = 0, upright = 0, head = 0;
   double cost = 0;                  ///< sum, or failure_cost
   bool failed = false;
   std::string status;               ///< the summary's status (ok | fell | unstable) or "exception"

@@ -276,6 +276,34 @@ SimulationSummary GaitSimulation::run(const SimulationOptions& o, CsvTable* ts) 
   if (ts) ts->addRow(sampleRow(integ->getState()));
   const auto& desc = model_->getDescription();
   State lastGood = integ->getState();  // the summary of an unstable run describes its last finite state
+  // Sampled statistics for the optimizer's terms (see SimulationSummary).
+  const SimTK::MobilizedBody& trunkBody =
+      model_->getMatter().getMobilizedBody(model_->getCoordinate(desc.legs[0].joints.at("hip")).mobilizedBodyIndex())
+          .getParentMobilizedBody();
+  const SimTK::Vec3 headStation = 2.0 * trunkBody.getBodyMassCenterStation(s0);
+  double sumLean = 0, sumLean2 = 0, sumHead2 = 0, sumTau2 = 0, sumA2 = 0;
+  long samples = 0;
+  auto accumulate = [&](const State& st) {
+    sys.realize(st, SimTK::Stage::Acceleration);
+    const double lean = controller_->getTrunkLean(st);
+    sumLean += lean;
+    sumLean2 += lean * lean;
+    sumHead2 += trunkBody.findStationAccelerationInGround(st, headStation).normSqr();
+    for (const auto& L : desc.legs)
+      for (const char* j : {"hip", "knee", "ankle"}) {
+        double tau = 0;
+        for (const auto& m : model_->getMuscles()) {
+          const auto& p = m.getParameters();
+          if (p.name.size() < L.suffix.size() || p.name.compare(p.name.size() - L.suffix.size(), L.suffix.size(), L.suffix))
+            continue;
+          for (std::size_t k = 0; k < p.joints.size(); ++k)
+            if (p.joints[k].joint == j) tau += m.getOutputs(st).joint_torques_Nm[k];
+        }
+        sumTau2 += tau * tau;
+      }
+    for (const auto& m : model_->getMuscles()) sumA2 += m.getActivation(st) * m.getActivation(st);
+    ++samples;
+  };
   for (int k = 1; k <= n; ++k) {
     const double t = std::min(k * chunk, o.duration_s);
     try {
@@ -301,6 +329,7 @@ SimulationSummary GaitSimulation::run(const SimulationOptions& o, CsvTable* ts) 
       prev[leg] = ph;
     }
     lastGood = s;
+    accumulate(s);
     if (ts) ts->addRow(sampleRow(s));
     // Fall detection.
     bool fell = model_->getCenterOfMass(s)[1] < o.fall_com_height_fraction * com0;
@@ -330,6 +359,13 @@ SimulationSummary GaitSimulation::run(const SimulationOptions& o, CsvTable* ts) 
   if (sum.simulated_time_s > 0) {
     sum.mean_metabolic_rate_W = (sum.metabolic_energy_J + sum.basal_energy_J) / sum.simulated_time_s;
     sum.limit_torque_squared_mean = limitSq / sum.simulated_time_s;
+  }
+  if (samples > 0) {
+    sum.trunk_lean_mean_rad = sumLean / samples;
+    sum.trunk_lean_squared_mean_rad2 = sumLean2 / samples;
+    sum.head_acceleration_squared_mean = sumHead2 / samples;
+    sum.muscle_torque_squared_mean = sumTau2 / samples;
+    sum.activation_squared_mean = sumA2 / samples;
   }
   sum.cost_of_transport_J_per_kg_m =
       sum.distance_m > 0.01 ? (sum.metabolic_energy_J + sum.basal_energy_J) / (mass * sum.distance_m) : 0.0;
