@@ -1,6 +1,7 @@
 # Walking at 1.25 m/s with the 2D GH2010 walker: CMA-ES over the stance and swing reflex gains and offsets,
 # stance preparation, the SIMBICON balance gains and the initial state, from the GH2010 controller.
 # Run: bioloco optimize models/scenarios/walk_1.25.yaml --out results/opt_walk_1.25 --threads 2
+# (free also includes the paper's s_VAS and s_RF, which GH2010 has no counterpart for)
 # Format and objective: docs/optimizer.md. Steps (sigma_i) are in the parameter's file units (degrees for _deg);
 # CMA-ES searches x_i = (p_i - p0_i)/step_i from x = 0 with global sigma 1. Bounds default to the ranges the
 # controller loader accepts.
@@ -57,6 +58,8 @@ free:
   - {name: stance.trunk_pd.HFL.target_deg, step: 1, lower: -20, upper: 30}
   - {name: stance.s.GLU, step: 0.03}
   - {name: stance.s.HFL, step: 0.03}
+  - {name: stance.s.VAS, step: 0.05}   # swing-initiation VAS offset: stands in for GH2010's contralateral-load inhibition
+  - {name: stance.s.RF, step: 0.05}
   - {name: stance.d_SI, step: 1, lower: -1, upper: 10}      # 10 = off (GH2010)
   # Swing pre-stimulations, reflex gains and stance preparation
   - {name: swing.q.TA, step: 0.01, upper: 0.5}
