@@ -209,6 +209,19 @@ std::vector<std::string> GaitSimulation::timeSeriesColumns() const {
   return c;
 }
 
+double GaitSimulation::muscleTorque(const State& s, const LegDescription& leg, const std::string& joint) const {
+  double tau = 0;
+  for (const auto& m : model_->getMuscles()) {
+    const auto& p = m.getParameters();
+    const bool onLeg = p.name.size() >= leg.suffix.size() &&
+                       p.name.compare(p.name.size() - leg.suffix.size(), leg.suffix.size(), leg.suffix) == 0;
+    if (!onLeg) continue;
+    for (std::size_t k = 0; k < p.joints.size(); ++k)
+      if (p.joints[k].joint == joint) tau += m.getOutputs(s).joint_torques_Nm[k];  // muscle-set joint names
+  }
+  return tau;
+}
+
 std::vector<double> GaitSimulation::sampleRow(const State& s) const {
   const auto& matter = model_->getMatter();
   std::vector<double> r;
@@ -229,15 +242,7 @@ std::vector<double> GaitSimulation::sampleRow(const State& s) const {
     r.insert(r.end(), {180 - hip / kDeg, 180 - knee / kDeg, 90 - ankle / kDeg});
     for (const char* j : {"hip", "knee", "ankle"}) {
       const std::string coord = L.joints.at(j);
-      double muscle = 0;
-      for (const auto& m : model_->getMuscles()) {
-        const auto& p = m.getParameters();
-        if (p.name.size() < L.suffix.size() || p.name.compare(p.name.size() - L.suffix.size(), L.suffix.size(), L.suffix))
-          continue;
-        const auto& o = m.getOutputs(s);
-        for (std::size_t k = 0; k < p.joints.size(); ++k)
-          if (p.joints[k].joint == j) muscle += o.joint_torques_Nm[k];  // muscle-set joint name
-      }
+      const double muscle = muscleTorque(s, L, j);
       double limit = 0;
       for (const auto& l : model_->getSoftLimits())
         if (l.getCoordinate().name() == coord) limit += l.getTorque(s);
@@ -291,14 +296,7 @@ SimulationSummary GaitSimulation::run(const SimulationOptions& o, CsvTable* ts) 
     sumHead2 += trunkBody.findStationAccelerationInGround(st, headStation).normSqr();
     for (const auto& L : desc.legs)
       for (const char* j : {"hip", "knee", "ankle"}) {
-        double tau = 0;
-        for (const auto& m : model_->getMuscles()) {
-          const auto& p = m.getParameters();
-          if (p.name.size() < L.suffix.size() || p.name.compare(p.name.size() - L.suffix.size(), L.suffix.size(), L.suffix))
-            continue;
-          for (std::size_t k = 0; k < p.joints.size(); ++k)
-            if (p.joints[k].joint == j) tau += m.getOutputs(st).joint_torques_Nm[k];
-        }
+        const double tau = muscleTorque(st, L, j);
         sumTau2 += tau * tau;
       }
     for (const auto& m : model_->getMuscles()) sumA2 += m.getActivation(st) * m.getActivation(st);

@@ -107,6 +107,8 @@ class GaitSimulation {
   void build(const ModelDescription& model, const ReflexControllerParameters& controller);
   void wire(const ModelDescription& model, const ReflexControllerParameters& controller);
   std::vector<double> sampleRow(const SimTK::State& s) const;
+  /** Sum of the leg's MTU torques on `joint` (the muscle set's name: hip, knee, ankle), N·m on the inner angle. */
+  double muscleTorque(const SimTK::State& s, const LegDescription& leg, const std::string& joint) const;
 
   GaitInitialState initial_;
   std::unique_ptr<MusculoskeletalModel> model_;
