@@ -1,6 +1,6 @@
 #include "bioloco/render/GaitCyclePlot.h"
+#include "bioloco/render/DisplayGuard.h"
 
-#include <dlfcn.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -28,26 +28,15 @@
 namespace bioloco {
 
 bool plotDisplayAvailable(std::string* why) {
-  const char* d = std::getenv("DISPLAY");
-  if (!d || !*d) {
-    if (why) *why = "DISPLAY is not set (VTK renders through X here; run under `xvfb-run -a`)";
+  // The same check as `bioloco render` (DISPLAY set, local X socket present), with no Xlib calls: an earlier
+  // probe that dlopen'ed libX11 and opened and closed a display crashed now and then under parallel tests.
+  try {
+    requireDisplay();
+    return true;
+  } catch (const std::exception& e) {
+    if (why) *why = e.what();
     return false;
   }
-  // Probe with Xlib loaded at run time, so a bad DISPLAY is an error here rather than an abort inside VTK.
-  void* x11 = dlopen("libX11.so.6", RTLD_LAZY | RTLD_LOCAL);
-  if (!x11) {
-    if (why) *why = "libX11.so.6 cannot be loaded";
-    return false;
-  }
-  using Open = void* (*)(const char*);
-  using Close = int (*)(void*);
-  auto open = reinterpret_cast<Open>(dlsym(x11, "XOpenDisplay"));
-  auto close = reinterpret_cast<Close>(dlsym(x11, "XCloseDisplay"));
-  void* display = open ? open(nullptr) : nullptr;
-  if (display) close(display);
-  dlclose(x11);
-  if (!display && why) *why = std::string("cannot open X display '") + d + "' (run under `xvfb-run -a`)";
-  return display != nullptr;
 }
 
 namespace {
