@@ -32,9 +32,7 @@ PdLaw pd(const YamlNode& n, bool withTarget) {
 ReflexControllerParameters parse(const YamlNode& root) {
   root.expectKeys({"format", "delays_s", "stance", "swing", "balance"},
                   {"name", "source", "provenance", "sample_rate_Hz", "options", "initial_state"});
-  const YamlNode format = root["format"];
-  if (format.asString() != "bioloco-controller/1")
-    throw format.error("unsupported format '" + format.asString() + "' (expected bioloco-controller/1)");
+  root.expectFormat("bioloco-controller/1");
   ReflexControllerParameters p;
   p.name = root.getString("name", "");
   p.sample_rate_Hz = root.getDouble("sample_rate_Hz", 2400.0, Range::closed(500, 100000));

@@ -154,6 +154,12 @@ void YamlNode::expectKeys(const std::vector<std::string>& required, const std::v
     if (!impl_->node[key].IsDefined()) throw error("missing required key '" + key + "'" + suggestion(key, keys()));
 }
 
+void YamlNode::expectFormat(const std::string& expected) const {
+  const YamlNode format = (*this)["format"];
+  if (format.asString() != expected)
+    throw format.error("unsupported format '" + format.asString() + "' (expected " + expected + ")");
+}
+
 std::string YamlNode::asString() const {
   if (!impl_->node.IsScalar()) throw error("expected a single value (scalar)");
   return impl_->node.Scalar();

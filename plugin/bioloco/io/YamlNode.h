@@ -61,6 +61,9 @@ class YamlNode {
   void expectKeys(std::initializer_list<std::string> required, std::initializer_list<std::string> optional = {}) const;
   void expectKeys(const std::vector<std::string>& required, const std::vector<std::string>& optional) const;
 
+  /** Throws unless this map's `format` key equals `expected` (e.g. "bioloco-model/1"). */
+  void expectFormat(const std::string& expected) const;
+
   /** Scalar conversions of this node; NaN, inf and out-of-range values are errors. */
   double asDouble(Range range = Range::any()) const;
   int asInt(Range range = Range::any()) const;

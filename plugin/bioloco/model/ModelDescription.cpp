@@ -122,9 +122,7 @@ void requireUnique(std::set<std::string>& seen, const YamlNode& n, const std::st
 ModelDescription parse(const YamlNode& root, const std::string& base_dir) {
   root.expectKeys({"format", "gravity_mps2", "bodies"},
                   {"name", "source", "coordinates", "contact", "muscles", "soft_limits", "default_pose"});
-  const YamlNode format = root["format"];
-  if (format.asString() != "bioloco-model/1")
-    throw format.error("unsupported format '" + format.asString() + "' (expected bioloco-model/1)");
+  root.expectFormat("bioloco-model/1");
   ModelDescription d;
   d.name = root.getString("name", "");
   d.source = root.getString("source", "");

@@ -66,9 +66,7 @@ MetabolicEnergyModelOptions parseMetabolics(const YamlNode& n) {
 
 MuscleSet parse(const YamlNode& root) {
   root.expectKeys({"format", "curves", "activation", "muscles"}, {"name", "source", "options", "metabolics"});
-  const YamlNode format = root["format"];
-  if (format.asString() != "bioloco-muscle-set/1")
-    throw format.error("unsupported format '" + format.asString() + "' (expected bioloco-muscle-set/1)");
+  root.expectFormat("bioloco-muscle-set/1");
   MuscleSet set;
   set.name = root.getString("name", "");
   set.source = root.getString("source", "");

@@ -61,9 +61,7 @@ double median(std::vector<double> v) {
 OptimizationScenario parse(const YamlNode& root, const std::string& base_dir) {
   root.expectKeys({"format", "model", "controller", "free", "simulation", "objective", "cmaes"},
                   {"name", "description"});
-  const YamlNode format = root["format"];
-  if (format.asString() != "bioloco-scenario/1")
-    throw format.error("unsupported format '" + format.asString() + "' (expected bioloco-scenario/1)");
+  root.expectFormat("bioloco-scenario/1");
   OptimizationScenario s;
   s.file = root.file();
   s.name = root.getString("name", "");
