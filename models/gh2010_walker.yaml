@@ -1,9 +1,21 @@
-# Geyer & Herr 2010 seven-segment planar walker (HAT + 2 x thigh, shank, foot), 9 DOF, 16 MTUs.
+# Geyer & Herr 2010 seven-segment planar walker (HAT + 2 x thigh, shank, foot), 9 DOF, 16 MTUs: bioloco's
+# default walker. It is GH2010's model (gh2010_walker_literal.yaml) with three velocity constants changed so that
+# the equations are not stiff (docs/benchmarks.md, "Stiffness"); the values GH2010 uses are given at each
+# [numerics] line, and tests/model/test_model_builder.cpp checks that the two files differ only there:
+#   - contact vertical_max_velocity_mps 0.03 -> 3: GH2010's damping k*d/v_max is a 20 000-80 000 1/s mode of the
+#     light foot (1.25 kg, 0.005 kg m^2) rotating on the ground; at 3 m/s the foot's contact mode is a damped
+#     105 Hz oscillation (|lambda| ~ 660 1/s) and the heel-pad damping at 1 cm penetration is 260 N s/m;
+#   - soft_limits max_velocity_deg_per_s 1 -> 30: the same form of damping in the joint limits (a 16 000 1/s
+#     mode of the foot against its ankle limit);
+#   - muscles options fiber_damping 0 -> 0.1 (Millard et al. 2013; OpenSim Millard2012EquilibriumMuscle's
+#     default): a lightly activated GH2010 fiber is a 3 000-20 000 1/s mode (rate ~ v_max*k_SE/((1+K)*a*f_L)).
+# Together they take the fastest mode from ~80 000 to ~1 400 1/s, so the fixed 1200 Hz step (and Simbody's
+# error-controlled integrators at larger steps) are stable.
 #
 # Sources (shared/reference/geyer_herr_2010.md):
 #   [code] Geyer's Matlab release, icoderaven/bio-opt hmodel/nms_model_MechInit.m (segments, contact, limits);
 #   [mdl]  its Simulink diagram hmodel/nms_model.mdl (foot layout, contact law, soft-limit law);
-#   [inferred] choices made here, marked as such.
+#   [inferred] choices made here, marked as such; [numerics] the three changes above.
 # Frames: x forward, y up, z out of the sagittal plane; every pin rotates about z. Segment frames have their
 # origin at the proximal joint (HAT: at the hip). Format: docs/model_format.md.
 format: bioloco-model/1
@@ -86,7 +98,7 @@ coordinates:
 contact:
   model: gh2010
   vertical_stiffness_BW_per_m: 100       # k_gy = BW/0.01 m = 78 480 N/m
-  vertical_max_velocity_mps: 0.03        # v_gy,max
+  vertical_max_velocity_mps: 3.0         # v_gy,max [numerics] GH2010: 0.03
   horizontal_stiffness_BW_per_m: 10      # k_gx = BW/0.1 m = 7 848 N/m
   horizontal_max_velocity_mps: 0.03      # v_gx,max
   stick_friction_coefficient: 0.9        # mu_stick
@@ -103,6 +115,7 @@ contact:
 # that file); channels 0-7 right leg, 8-15 left leg.
 muscles:
   set: muscles/gh2010.yaml
+  options: {fiber_damping: 0.1}          # [numerics] GH2010: none (0)
   legs:
     - {suffix: _r, joints: {hip: hip_r, knee: knee_r, ankle: ankle_r}}
     - {suffix: _l, joints: {hip: hip_l, knee: knee_l, ankle: ankle_l}}
@@ -110,7 +123,7 @@ muscles:
 # GH2010 soft joint limits [code + mdl] (geyer_herr_2010.md §1.2), inner angles.
 soft_limits:
   stiffness_Nm_per_deg: 0.3              # k_js
-  max_velocity_deg_per_s: 1              # omega_max
+  max_velocity_deg_per_s: 30             # omega_max [numerics] GH2010: 1
   limits:
     - {coordinate: ankle_r, lower_deg: 70, upper_deg: 130}
     - {coordinate: knee_r, upper_deg: 175}

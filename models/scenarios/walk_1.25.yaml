@@ -7,7 +7,7 @@
 # controller loader accepts.
 format: bioloco-scenario/1
 name: walk_1.25
-model: ../gh2010_walker.yaml
+model: ../gh2010_walker_literal.yaml
 controller: ../controllers/gh2010_walk.yaml
 
 simulation:

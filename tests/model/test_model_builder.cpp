@@ -1,7 +1,12 @@
 // Model YAML builder, the GH2010 walker, and the GH2010 ground contact law (geyer_herr_2010.md §1).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <fstream>
+#include <iterator>
+#include <vector>
 
 #include "bioloco/io/InputError.h"
 #include "bioloco/model/ModelDescription.h"
@@ -42,6 +47,51 @@ TEST(ModelBuilder, Gh2010WalkerHasThePaperStructure) {
   }
   EXPECT_THROW(model.getCoordinate("elbow_r"), std::out_of_range);
   EXPECT_THROW(model.getBody("arm"), std::out_of_range);
+}
+
+/** The file's lines with comments and surrounding blanks removed, empty lines dropped. */
+std::vector<std::string> yamlContentLines(const std::string& path) {
+  std::ifstream f(path);
+  std::vector<std::string> out;
+  std::string line;
+  while (std::getline(f, line)) {
+    const auto hash = line.find('#');
+    if (hash != std::string::npos) line.erase(hash);
+    while (!line.empty() && std::isspace(static_cast<unsigned char>(line.back()))) line.pop_back();
+    if (!line.empty()) out.push_back(line);
+  }
+  return out;
+}
+
+TEST(ModelBuilder, DefaultWalkerIsTheLiteralOneWithThreeNumericsConstants) {
+  // gh2010_walker.yaml = gh2010_walker_literal.yaml except its name and the three [numerics] values.
+  const auto def = yamlContentLines(sourcePath("models/gh2010_walker.yaml"));
+  const auto lit = yamlContentLines(sourcePath("models/gh2010_walker_literal.yaml"));
+  std::vector<std::string> onlyDefault, onlyLiteral;
+  std::vector<std::string> d2 = def, l2 = lit;
+  std::sort(d2.begin(), d2.end());
+  std::sort(l2.begin(), l2.end());
+  std::set_difference(d2.begin(), d2.end(), l2.begin(), l2.end(), std::back_inserter(onlyDefault));
+  std::set_difference(l2.begin(), l2.end(), d2.begin(), d2.end(), std::back_inserter(onlyLiteral));
+  const std::vector<std::string> expectDefault = {"  options: {fiber_damping: 0.1}", "  max_velocity_deg_per_s: 30",
+                                                  "  vertical_max_velocity_mps: 3.0", "name: gh2010_walker"};
+  const std::vector<std::string> expectLiteral = {"  max_velocity_deg_per_s: 1", "  vertical_max_velocity_mps: 0.03",
+                                                  "name: gh2010_walker_literal"};
+  auto sorted = [](std::vector<std::string> v) {
+    std::sort(v.begin(), v.end());
+    return v;
+  };
+  EXPECT_EQ(onlyDefault, sorted(expectDefault));
+  EXPECT_EQ(onlyLiteral, sorted(expectLiteral));
+
+  const ModelDescription d = loadModelDescription(sourcePath("models/gh2010_walker.yaml"));
+  const ModelDescription l = loadModelDescription(sourcePath("models/gh2010_walker_literal.yaml"));
+  EXPECT_EQ(d.muscle_set.curves.fiber_damping, 0.1);
+  EXPECT_EQ(l.muscle_set.curves.fiber_damping, 0.0);
+  EXPECT_EQ(d.contact->vertical_max_velocity_mps, 3.0);
+  EXPECT_EQ(l.contact->vertical_max_velocity_mps, 0.03);
+  EXPECT_NEAR(d.soft_limits[0].max_velocity_rad_per_s, 30 * SimTK::Pi / 180, 1e-12);
+  EXPECT_NEAR(l.soft_limits[0].max_velocity_rad_per_s, SimTK::Pi / 180, 1e-12);
 }
 
 TEST(ModelBuilder, Gh2010WalkerStandsOnFlatFeetCarryingBodyWeight) {
@@ -130,6 +180,24 @@ TEST(ModelBuilder, UnknownCoordinateInLegMappingNamesFileLineAndKey) {
   EXPECT_NE(e.find("bad.yaml:16:"), std::string::npos) << e;
   EXPECT_NE(e.find("muscles.legs[0].joints.knee"), std::string::npos) << e;
   EXPECT_NE(e.find("unknown coordinate 'knee_r'"), std::string::npos) << e;
+}
+
+TEST(ModelBuilder, MuscleOptionsOverrideTheSetAndAreChecked) {
+  const std::string legs = R"(muscles:
+  set: muscles/gh2010.yaml
+  options: {fiber_damping: 0.2}
+  legs:
+    - suffix: _r
+      joints: {hip: hip, knee: hip, ankle: hip}
+)";
+  const ModelDescription d = parseModelDescription(minimal("pin", legs), "ok.yaml", sourcePath("models"));
+  EXPECT_EQ(d.muscle_set.curves.fiber_damping, 0.2);
+  std::string bad = legs;
+  bad.replace(bad.find("fiber_damping"), 13, "fiber_dampin");
+  const std::string e = errorOf(minimal("pin", bad));
+  EXPECT_NE(e.find("bad.yaml:14:"), std::string::npos) << e;
+  EXPECT_NE(e.find("fiber_dampin"), std::string::npos) << e;
+  EXPECT_NE(e.find("fiber_damping"), std::string::npos) << e;  // the "did you mean" hint
 }
 
 TEST(ModelBuilder, MissingKeyNamesFileLineAndKey) {

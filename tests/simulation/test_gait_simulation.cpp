@@ -122,14 +122,14 @@ TEST(SimulateCommand, BadInputExitsWith2AndWritesNoSummary) {
 }
 
 TEST(SimulateCommand, UnstableRunSaysSoAndExitsWith1) {
-  // The GH2010 contact with a 10x softer damping is too stiff for fixed-step semi-explicit Euler at 2400 Hz.
-  std::string text = read(src("models/gh2010_walker.yaml"));
+  // The literal GH2010 contact with a 10x softer damping is too stiff for fixed-step semi-explicit Euler at 2400 Hz.
+  std::string text = read(src("models/gh2010_walker_literal.yaml"));
   text.replace(text.find("set: muscles/gh2010.yaml"), 24, "set: " + src("models/muscles/gh2010.yaml"));
   text.replace(text.find("vertical_max_velocity_mps: 0.03"), 31, "vertical_max_velocity_mps: 0.3");
   const std::string dir = tmpDir("cli_unstable");
   std::ofstream(dir + "/model.yaml") << text;
   EXPECT_EQ(runCli("simulate " + dir + "/model.yaml --controller " + src("models/controllers/gh2010_walk.yaml") +
-                   " --duration 1 --integrator fixed_see --out " + dir),
+                   " --duration 1 --integrator fixed_see --fixed-step 0.000416666666666667 --out " + dir),
             1);
   const std::string summary = read(dir + "/summary.yaml");
   EXPECT_NE(summary.find("status: unstable"), std::string::npos) << summary;
@@ -144,7 +144,7 @@ namespace {
 
 // Regression: the shipped controller walks. 5 s, no fall, forward faster than 0.8 m/s.
 TEST(WalkerRegression, ShippedControllerWalksFiveSeconds) {
-  const GaitSimulation sim(src("models/gh2010_walker.yaml"), src("models/controllers/gh2010_walk_balance.yaml"));
+  const GaitSimulation sim(src("models/gh2010_walker_literal.yaml"), src("models/controllers/gh2010_walk_balance.yaml"));
   SimulationOptions o;
   o.duration_s = 5.0;
   o.record_interval_s = 0;

@@ -184,13 +184,14 @@ ModelDescription parse(const YamlNode& root, const std::string& base_dir) {
   // Muscles: the set instantiated per leg.
   if (root.has("muscles")) {
     const YamlNode m = root["muscles"];
-    m.expectKeys({"set", "legs"});
+    m.expectKeys({"set", "legs"}, {"options"});
     const YamlNode setNode = m["set"];
     const std::filesystem::path rel = setNode.asString();
     d.muscle_set_path = (rel.is_absolute() ? rel : std::filesystem::path(base_dir) / rel).lexically_normal().string();
     if (!std::filesystem::exists(d.muscle_set_path))
       throw setNode.error("muscle set file '" + d.muscle_set_path + "' not found");
     d.muscle_set = loadMuscleSet(d.muscle_set_path);
+    if (m.has("options")) applyMuscleOptions(m["options"], &d.muscle_set.curves);
     const YamlNode legs = sequence(m, "legs");
     std::set<std::string> suffixes;
     for (std::size_t i = 0; i < legs.size(); ++i) {

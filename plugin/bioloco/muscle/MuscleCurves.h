@@ -60,6 +60,13 @@ struct MuscleCurveParameters {
   /** Floor of the denominator of the force–velocity inversion (a·f_L [+ f_PE]). With a ≥ 0.01 the floor only
    *  matters far from l_opt, where f_L underflows; it bounds ṽ and avoids a division by zero. */
   double fv_denominator_floor = 1e-3;
+  /** Fiber damping β (normalized: force β·ṽ·F0, i.e. β·F0 at ṽ = 1) added to the fiber side of the force
+   *  balance, f_SE + f_BE = (a·f_L [+ f_PE])·f_V(ṽ) [+ f_PE] + β·ṽ, which is then solved for ṽ (Newton with a
+   *  bracket). GH2010 and the paper have none (β = 0, the default, which keeps the closed-form inversion).
+   *  Millard et al. 2013 (J Biomech Eng 135(2), OpenSim Millard2012EquilibriumMuscle `fiber_damping`, default
+   *  0.1) use it to bound the fiber velocity; here it also removes the stiff fiber mode of a lightly activated
+   *  MTU (rate ≈ v_max·k_SE/(β + (1+K)·a·f_L), docs/benchmarks.md). Option `fiber_damping`. */
+  double fiber_damping = 0.0;
 };
 
 /** Parses "gh2010_quadratic" / "thelen2003_exponential"; returns false for anything else. */
@@ -140,6 +147,31 @@ T inverseForceVelocity(const MuscleCurveParameters& p, const T& fV) {
     return (1.0 + z) / (1.0 - p.fv_eccentric_shape * K * z);
   }
   return 1.0 + p.fv_inverse_extension_slope * (fV - N);
+}
+
+/** The forward law that inverseForceVelocity inverts, including its extension: f_V = 0 for ṽ ≤ −1, GH2010's
+ *  law on (−1, 1], and f_V = N + (ṽ − 1)/s beyond ṽ = 1. Continuous and non-decreasing; used where the force
+ *  balance with fiber damping is solved for ṽ. */
+inline double extendedForceVelocity(const MuscleCurveParameters& p, double vTilde, double* slope = nullptr) {
+  const double K = p.fv_curvature, N = p.fv_eccentric_force, c = p.fv_eccentric_shape * K;
+  double f, df;
+  if (vTilde <= -1.0) {
+    f = 0.0;
+    df = 0.0;
+  } else if (vTilde <= 0.0) {
+    const double d = 1.0 - K * vTilde;
+    f = (1.0 + vTilde) / d;
+    df = (1.0 + K) / (d * d);
+  } else if (vTilde <= 1.0) {
+    const double d = c * vTilde + 1.0;
+    f = N + (N - 1.0) * (vTilde - 1.0) / d;
+    df = (N - 1.0) * (1.0 + c) / (d * d);
+  } else {
+    f = N + (vTilde - 1.0) / p.fv_inverse_extension_slope;
+    df = 1.0 / p.fv_inverse_extension_slope;
+  }
+  if (slope) *slope = df;
+  return f;
 }
 
 }  // namespace bioloco

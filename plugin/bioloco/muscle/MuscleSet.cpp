@@ -72,14 +72,7 @@ MuscleSet parse(const YamlNode& root) {
   set.source = root.getString("source", "");
 
   MuscleCurveParameters& c = set.curves;
-  if (root.has("options")) {
-    const YamlNode o = root["options"];
-    o.expectKeys({}, {"fl_exponent", "pe_scaled_by_fv", "tendon_curve"});
-    c.fl_exponent = o.getDouble("fl_exponent", c.fl_exponent, Range::closed(1, 10));
-    c.pe_scaled_by_fv = o.getBool("pe_scaled_by_fv", c.pe_scaled_by_fv);
-    if (o.has("tendon_curve"))
-      parseTendonCurve(o.getChoice("tendon_curve", {"gh2010_quadratic", "thelen2003_exponential"}), &c.tendon_curve);
-  }
+  if (root.has("options")) applyMuscleOptions(root["options"], &c);
   const YamlNode k = root["curves"];
   k.expectKeys({"tendon_reference_strain", "fl_width", "fl_value_at_width", "fv_curvature", "fv_eccentric_force",
                 "fv_eccentric_shape", "fv_inverse_extension_slope"},
@@ -119,6 +112,15 @@ const MusculotendonParameters& MuscleSet::get(const std::string& n) const {
   std::string known;
   for (const auto& m : muscles) known += (known.empty() ? "" : ", ") + m.name;
   throw InputError("unknown muscle '" + n + "' in muscle set '" + name + "'; known muscles: " + known);
+}
+
+void applyMuscleOptions(const YamlNode& o, MuscleCurveParameters* c) {
+  o.expectKeys({}, {"fl_exponent", "pe_scaled_by_fv", "tendon_curve", "fiber_damping"});
+  c->fl_exponent = o.getDouble("fl_exponent", c->fl_exponent, Range::closed(1, 10));
+  c->pe_scaled_by_fv = o.getBool("pe_scaled_by_fv", c->pe_scaled_by_fv);
+  if (o.has("tendon_curve"))
+    parseTendonCurve(o.getChoice("tendon_curve", {"gh2010_quadratic", "thelen2003_exponential"}), &c->tendon_curve);
+  c->fiber_damping = o.getDouble("fiber_damping", c->fiber_damping, Range::closed(0, 10));
 }
 
 MuscleSet loadMuscleSet(const std::string& path) { return parse(YamlNode::loadFile(path)); }

@@ -24,6 +24,7 @@ struct MusculotendonKinematics {
   double active_fiber_force_N = 0;      ///< F_CE = a·F0·f_L·f_V
   double passive_fiber_force_N = 0;     ///< F_PE = F0·f_PE (·f_V if pe_scaled_by_fv)
   double buffer_force_N = 0;            ///< F_BE = F0·f_BE
+  double damping_force_N = 0;           ///< F0·β·ṽ (fiber damping; 0 unless the option is set)
   double tendon_force_N = 0;            ///< F_MTU = F_SE = F0·f_SE
   bool fv_regularized = false;          ///< the denominator floor or the f_V clamps were active
 };

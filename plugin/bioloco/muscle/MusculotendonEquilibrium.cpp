@@ -26,8 +26,9 @@ struct VelocityEquilibriumResidual {
   template <class T>
   T fiberForce(const T& l, const T& v) const {  // (a·f_L + f_PE)·f_V − f_BE, or the additive form
     const T fV = forceVelocity(c, v);
-    if (c.pe_scaled_by_fv) return (a * forceLength(c, l) + parallelElastic(c, l)) * fV - bufferElastic(c, l);
-    return a * forceLength(c, l) * fV + parallelElastic(c, l) - bufferElastic(c, l);
+    const T damping = c.fiber_damping * v;
+    if (c.pe_scaled_by_fv) return (a * forceLength(c, l) + parallelElastic(c, l)) * fV - bufferElastic(c, l) + damping;
+    return a * forceLength(c, l) * fV + parallelElastic(c, l) - bufferElastic(c, l) + damping;
   }
   template <class T>
   T tendonForce(const T& l) const {
