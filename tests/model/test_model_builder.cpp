@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "bioloco/io/InputError.h"
+#include "bioloco/model/MassCenter.h"
 #include "bioloco/model/ModelDescription.h"
 #include "bioloco/model/MusculoskeletalModel.h"
 
@@ -92,6 +93,18 @@ TEST(ModelBuilder, DefaultWalkerIsTheLiteralOneWithThreeNumericsConstants) {
   EXPECT_EQ(l.contact->vertical_max_velocity_mps, 0.03);
   EXPECT_NEAR(d.soft_limits[0].max_velocity_rad_per_s, 30 * SimTK::Pi / 180, 1e-12);
   EXPECT_NEAR(l.soft_limits[0].max_velocity_rad_per_s, SimTK::Pi / 180, 1e-12);
+}
+
+TEST(ModelBuilder, MassCenterMatchesSimbody) {
+  const MusculoskeletalModel model(loadModelDescription(sourcePath("models/gh2010_walker.yaml")));
+  SimTK::State s = model.defaultState();
+  for (int i = 0; i < s.getNQ(); ++i) s.updQ()[i] += 0.1 * std::sin(1.0 + i);
+  for (int i = 0; i < s.getNU(); ++i) s.updU()[i] = std::cos(2.0 + i);
+  model.getSystem().realize(s, SimTK::Stage::Velocity);
+  const MassCenter com(model.getMatter());
+  EXPECT_NEAR(com.totalMass_kg(), 80.0, 1e-12);
+  EXPECT_LT((com.location(s) - model.getMatter().calcSystemMassCenterLocationInGround(s)).norm(), 1e-14);
+  EXPECT_LT((com.velocity(s) - model.getMatter().calcSystemMassCenterVelocityInGround(s)).norm(), 1e-13);
 }
 
 TEST(ModelBuilder, Gh2010WalkerStandsOnFlatFeetCarryingBodyWeight) {

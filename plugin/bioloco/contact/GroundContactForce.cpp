@@ -124,11 +124,10 @@ class GroundContactForce::Impl : public SimTK::Force::Custom::Implementation {
 
 GroundContactForce::GroundContactForce(SimTK::GeneralForceSubsystem& forces, const SimTK::SimbodyMatterSubsystem& matter,
                                        const std::vector<GroundContactPoint>& points, const GroundContactParameters& p)
-    : SimTK::Force::Custom(forces, new Impl(forces, matter, points, p)) {}
-
-const GroundContactForce::Impl& GroundContactForce::impl() const {
-  return static_cast<const Impl&>(getImplementation());
+    : SimTK::Force::Custom(forces, new Impl(forces, matter, points, p)) {
+  impl_ = &static_cast<const Impl&>(getImplementation());
 }
+
 int GroundContactForce::getNumPoints() const { return static_cast<int>(impl().points_.size()); }
 const GroundContactPoint& GroundContactForce::getPoint(int i) const { return impl().points_.at(i); }
 int GroundContactForce::getPointIndex(const std::string& name) const {

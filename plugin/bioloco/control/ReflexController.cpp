@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "bioloco/control/DelayLine.h"
+#include "bioloco/model/MassCenter.h"
 
 namespace bioloco {
 
@@ -40,7 +41,7 @@ class ReflexController::Impl : public SimTK::Force::Custom::Implementation, publ
  public:
   Impl(const SimTK::GeneralForceSubsystem& f, const SimTK::SimbodyMatterSubsystem& m, const ReflexControllerWiring& w,
        const ReflexControllerParameters& p)
-      : forces_(f), matter_(m), w_(w), p_(p) {
+      : forces_(f), matter_(m), com_(m), w_(w), p_(p) {
     for (int leg = 0; leg < 2; ++leg)
       for (int i = 0; i < kNumMuscleTypes; ++i) {
         if (!w_.legs[leg].mtus[i]) throw std::invalid_argument("ReflexController: a leg is missing one of its 8 MTUs");
@@ -95,7 +96,7 @@ class ReflexController::Impl : public SimTK::Force::Custom::Implementation, publ
     }
     return std::atan2(D[0], D[1]);
   }
-  double dTilde(const State& s, int leg) const { return dTilde(s, leg, matter_.calcSystemMassCenterLocationInGround(s)); }
+  double dTilde(const State& s, int leg) const { return dTilde(s, leg, com_.location(s)); }
   double dTilde(const State& s, int leg, const SimTK::Vec3& com) const {
     const SimTK::Vec3 ankle =
         matter_.getMobilizedBody(w_.legs[leg].ankle_body).findStationLocationInGround(s, w_.legs[leg].ankle_station);
@@ -111,7 +112,7 @@ class ReflexController::Impl : public SimTK::Force::Custom::Implementation, publ
   using Signals = std::array<std::array<double, kHipSignals>, kNumGroups>;
   void sense(const State& s, Signals& x) const {
     using M = MuscleType;
-    const SimTK::Vec3 com = matter_.calcSystemMassCenterLocationInGround(s);
+    const SimTK::Vec3 com = com_.location(s);
     for (int leg = 0; leg < 2; ++leg) {
       const ReflexLegWiring& L = w_.legs[leg];
       auto F = [&](M m) {
@@ -138,7 +139,7 @@ class ReflexController::Impl : public SimTK::Force::Custom::Implementation, publ
       x[kContactGroup][leg] = contact(s, leg) ? 1.0 : 0.0;
     }
     x[kHipGroup][kTrunk] = trunkLean(s, &x[kHipGroup][kTrunkRate]);
-    x[kHipGroup][kComVelocity] = matter_.calcSystemMassCenterVelocityInGround(s)[0];
+    x[kHipGroup][kComVelocity] = com_.velocity(s)[0];
   }
   /** Value of a slot of a group at time t − that group's delay. */
   double delayed(const ReflexControllerState& cs, int group, int slot, double t) const {
@@ -276,6 +277,7 @@ class ReflexController::Impl : public SimTK::Force::Custom::Implementation, publ
 
   const SimTK::GeneralForceSubsystem& forces_;
   const SimTK::SimbodyMatterSubsystem& matter_;
+  MassCenter com_;  // whole-body COM from the default mass properties (cheaper than Simbody's per-call look-ups)
   ReflexControllerWiring w_;
   ReflexControllerParameters p_;
   ReflexControllerState proto_;
@@ -287,9 +289,10 @@ class ReflexController::Impl : public SimTK::Force::Custom::Implementation, publ
 
 ReflexController::ReflexController(SimTK::GeneralForceSubsystem& forces, const SimTK::SimbodyMatterSubsystem& matter,
                                    const ReflexControllerWiring& wiring, const ReflexControllerParameters& parameters)
-    : SimTK::Force::Custom(forces, new Impl(forces, matter, wiring, parameters)) {}
+    : SimTK::Force::Custom(forces, new Impl(forces, matter, wiring, parameters)) {
+  impl_ = &static_cast<const Impl&>(getImplementation());
+}
 
-const ReflexController::Impl& ReflexController::impl() const { return static_cast<const Impl&>(getImplementation()); }
 const ExcitationSource& ReflexController::excitationSource() const { return impl(); }
 void ReflexController::initialize(State& s) const { impl().initialize(s); }
 double ReflexController::maxStepSize() const {

@@ -43,7 +43,10 @@ class SoftJointLimitForce : public SimTK::Force::Custom {
   class Impl;
 
  private:
-  const Impl& impl() const;
+  /** The implementation, looked up once: Force::Custom::getImplementation() costs a dynamic_cast per call in
+   *  Debian's Simbody build, and handles are read at every realization (docs/benchmarks.md). */
+  const Impl& impl() const { return *impl_; }
+  const Impl* impl_ = nullptr;
 };
 
 }  // namespace bioloco

@@ -80,7 +80,10 @@ T forceLength(const MuscleCurveParameters& p, const T& lTilde) {
   using std::exp;
   using std::pow;
   const double c = std::log(p.fl_value_at_width);
-  return exp(c * pow(abs((lTilde - 1.0) / p.fl_width), p.fl_exponent));
+  const T x = abs((lTilde - 1.0) / p.fl_width);
+  if (p.fl_exponent == 3.0) return exp(c * (x * x * x));  // GH2010's exponent: no pow() (hot: every MTU, every realization)
+  if (p.fl_exponent == 4.0) return exp(c * ((x * x) * (x * x)));
+  return exp(c * pow(x, p.fl_exponent));
 }
 
 /** Parallel elastic element f_PE = ((l̃−1)/w)² for l̃ > 1, else 0 (GH2010). */

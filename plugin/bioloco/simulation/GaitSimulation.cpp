@@ -280,7 +280,20 @@ SimulationSummary GaitSimulation::run(const SimulationOptions& o, CsvTable* ts) 
   std::vector<double> rightTouchdowns;
   if (ts) ts->addRow(sampleRow(integ->getState()));
   const auto& desc = model_->getDescription();
-  State lastGood = integ->getState();  // the summary of an unstable run describes its last finite state
+  // The summary of an unstable run describes its last finite state. Only the quantities the summary needs are
+  // kept: copying a whole State costs as much as ~20 realizations (callgrind, docs/benchmarks.md).
+  struct EndQuantities {
+    double time_s = 0, com_x_m = 0, metabolic_energy_J = 0, limit_torque_squared_integral = 0;
+  };
+  auto endQuantities = [&](const State& st) {
+    EndQuantities e;
+    e.time_s = st.getTime();
+    e.com_x_m = model_->getCenterOfMass(st)[0];
+    for (const auto& m : model_->getMuscles()) e.metabolic_energy_J += m.getMetabolicEnergy(st);
+    for (const auto& l : model_->getSoftLimits()) e.limit_torque_squared_integral += l.getIntegratedSquaredTorque(st);
+    return e;
+  };
+  EndQuantities lastGood = endQuantities(integ->getState());
   // Sampled statistics for the optimizer's terms (see SimulationSummary).
   const SimTK::MobilizedBody& trunkBody =
       model_->getMatter().getMobilizedBody(model_->getCoordinate(desc.legs[0].joints.at("hip")).mobilizedBodyIndex())
@@ -326,7 +339,7 @@ SimulationSummary GaitSimulation::run(const SimulationOptions& o, CsvTable* ts) 
       }
       prev[leg] = ph;
     }
-    lastGood = s;
+    lastGood = endQuantities(s);
     accumulate(s);
     if (ts) ts->addRow(sampleRow(s));
     // Fall detection.
@@ -343,14 +356,15 @@ SimulationSummary GaitSimulation::run(const SimulationOptions& o, CsvTable* ts) 
       if (o.stop_on_fall) break;
     }
   }
-  const State& s = sum.status == "unstable" ? lastGood : integ->getState();
-  sys.realize(s, SimTK::Stage::Velocity);
-  sum.simulated_time_s = s.getTime();
-  sum.distance_m = model_->getCenterOfMass(s)[0] - x0;
+  if (sum.status != "unstable") {
+    sys.realize(integ->getState(), SimTK::Stage::Velocity);
+    lastGood = endQuantities(integ->getState());
+  }
+  sum.simulated_time_s = lastGood.time_s;
+  sum.distance_m = lastGood.com_x_m - x0;
   sum.mean_speed_mps = sum.simulated_time_s > 0 ? sum.distance_m / sum.simulated_time_s : 0;
-  for (const auto& m : model_->getMuscles()) sum.metabolic_energy_J += m.getMetabolicEnergy(s);
-  double limitSq = 0;
-  for (const auto& l : model_->getSoftLimits()) limitSq += l.getIntegratedSquaredTorque(s);
+  sum.metabolic_energy_J = lastGood.metabolic_energy_J;
+  const double limitSq = lastGood.limit_torque_squared_integral;
   const MetabolicEnergyModel& met = model_->getMetabolicModel();
   const double mass = model_->getTotalMass();
   sum.basal_energy_J = met.basalRate(mass) * sum.simulated_time_s;
