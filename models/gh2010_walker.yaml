@@ -1,10 +1,12 @@
 # Geyer & Herr 2010 seven-segment planar walker (HAT + 2 x thigh, shank, foot), 9 DOF, 16 MTUs: bioloco's
-# default walker. It is GH2010's model (gh2010_walker_literal.yaml) with three velocity constants changed so that
+# default walker. It is GH2010's model (gh2010_walker_literal.yaml) with four velocity constants changed so that
 # the equations are not stiff (docs/benchmarks.md, "Stiffness"); the values GH2010 uses are given at each
 # [numerics] line, and tests/model/test_model_builder.cpp checks that the two files differ only there:
 #   - contact vertical_max_velocity_mps 0.03 -> 3: GH2010's damping k*d/v_max is a 20 000-80 000 1/s mode of the
 #     light foot (1.25 kg, 0.005 kg m^2) rotating on the ground; at 3 m/s the foot's contact mode is a damped
 #     105 Hz oscillation (|lambda| ~ 660 1/s) and the heel-pad damping at 1 cm penetration is 260 N s/m;
+#   - contact horizontal_max_velocity_mps 0.03 -> 0.3: the same damping in the stick spring, a ~11 000 1/s mode
+#     of the tilted foot during push-off;
 #   - soft_limits max_velocity_deg_per_s 1 -> 30: the same form of damping in the joint limits (a 16 000 1/s
 #     mode of the foot against its ankle limit);
 #   - muscles options fiber_damping 0 -> 0.1 (Millard et al. 2013; OpenSim Millard2012EquilibriumMuscle's
@@ -15,7 +17,7 @@
 # Sources (shared/reference/geyer_herr_2010.md):
 #   [code] Geyer's Matlab release, icoderaven/bio-opt hmodel/nms_model_MechInit.m (segments, contact, limits);
 #   [mdl]  its Simulink diagram hmodel/nms_model.mdl (foot layout, contact law, soft-limit law);
-#   [inferred] choices made here, marked as such; [numerics] the three changes above.
+#   [inferred] choices made here, marked as such; [numerics] the four changes above.
 # Frames: x forward, y up, z out of the sagittal plane; every pin rotates about z. Segment frames have their
 # origin at the proximal joint (HAT: at the hip). Format: docs/model_format.md.
 format: bioloco-model/1
@@ -100,7 +102,7 @@ contact:
   vertical_stiffness_BW_per_m: 100       # k_gy = BW/0.01 m = 78 480 N/m
   vertical_max_velocity_mps: 3.0         # v_gy,max [numerics] GH2010: 0.03
   horizontal_stiffness_BW_per_m: 10      # k_gx = BW/0.1 m = 7 848 N/m
-  horizontal_max_velocity_mps: 0.03      # v_gx,max
+  horizontal_max_velocity_mps: 0.3       # v_gx,max [numerics] GH2010: 0.03
   stick_friction_coefficient: 0.9        # mu_stick
   slide_friction_coefficient: 0.8        # mu_slide
   stick_velocity_mps: 0.01               # slide -> stick below |v| = 0.01 m/s

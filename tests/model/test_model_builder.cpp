@@ -64,8 +64,8 @@ std::vector<std::string> yamlContentLines(const std::string& path) {
   return out;
 }
 
-TEST(ModelBuilder, DefaultWalkerIsTheLiteralOneWithThreeNumericsConstants) {
-  // gh2010_walker.yaml = gh2010_walker_literal.yaml except its name and the three [numerics] values.
+TEST(ModelBuilder, DefaultWalkerIsTheLiteralOneWithFourNumericsConstants) {
+  // gh2010_walker.yaml = gh2010_walker_literal.yaml except its name and the four [numerics] values.
   const auto def = yamlContentLines(sourcePath("models/gh2010_walker.yaml"));
   const auto lit = yamlContentLines(sourcePath("models/gh2010_walker_literal.yaml"));
   std::vector<std::string> onlyDefault, onlyLiteral;
@@ -75,9 +75,10 @@ TEST(ModelBuilder, DefaultWalkerIsTheLiteralOneWithThreeNumericsConstants) {
   std::set_difference(d2.begin(), d2.end(), l2.begin(), l2.end(), std::back_inserter(onlyDefault));
   std::set_difference(l2.begin(), l2.end(), d2.begin(), d2.end(), std::back_inserter(onlyLiteral));
   const std::vector<std::string> expectDefault = {"  options: {fiber_damping: 0.1}", "  max_velocity_deg_per_s: 30",
-                                                  "  vertical_max_velocity_mps: 3.0", "name: gh2010_walker"};
+                                                  "  vertical_max_velocity_mps: 3.0", "  horizontal_max_velocity_mps: 0.3",
+                                                  "name: gh2010_walker"};
   const std::vector<std::string> expectLiteral = {"  max_velocity_deg_per_s: 1", "  vertical_max_velocity_mps: 0.03",
-                                                  "name: gh2010_walker_literal"};
+                                                  "  horizontal_max_velocity_mps: 0.03", "name: gh2010_walker_literal"};
   auto sorted = [](std::vector<std::string> v) {
     std::sort(v.begin(), v.end());
     return v;
@@ -91,6 +92,8 @@ TEST(ModelBuilder, DefaultWalkerIsTheLiteralOneWithThreeNumericsConstants) {
   EXPECT_EQ(l.muscle_set.curves.fiber_damping, 0.0);
   EXPECT_EQ(d.contact->vertical_max_velocity_mps, 3.0);
   EXPECT_EQ(l.contact->vertical_max_velocity_mps, 0.03);
+  EXPECT_EQ(d.contact->horizontal_max_velocity_mps, 0.3);
+  EXPECT_EQ(l.contact->horizontal_max_velocity_mps, 0.03);
   EXPECT_NEAR(d.soft_limits[0].max_velocity_rad_per_s, 30 * SimTK::Pi / 180, 1e-12);
   EXPECT_NEAR(l.soft_limits[0].max_velocity_rad_per_s, SimTK::Pi / 180, 1e-12);
 }
