@@ -16,6 +16,8 @@ simulation:
   duration_s: 12
   integrator: fixed_see        # the default of bioloco simulate (docs/benchmarks.md)
   fixed_step_s: 0.000833333333333333
+  robust_to:                   # a sample that walks must also walk at the paper's 2400 Hz (worst cost counts)
+    - {integrator: fixed_see, fixed_step_s: 0.000416666666666667}
 
 objective:
   target_speed_mps: 1.25

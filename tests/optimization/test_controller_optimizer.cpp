@@ -315,3 +315,53 @@ TEST(ControllerOptimizer, RealWalkerEvaluationIsFinite) {
 
 }  // namespace
 }  // namespace bioloco
+
+namespace bioloco {
+namespace {
+
+std::string robustScenario(const std::string& robust) {
+  return "format: bioloco-scenario/1\nmodel: ../gh2010_walker.yaml\ncontroller: ../controllers/walk_1.25_default.yaml\n"
+         "simulation:\n  duration_s: 0.5\n  robust_to:\n" + robust +
+         "objective: {target_speed_mps: 1.25, failure_cost: 1.0e+6}\ncmaes: {population_size: 4, max_generations: 1}\n"
+         "free:\n  - {name: stance.G_SOL, step: 0.1}\n";
+}
+
+TEST(ControllerOptimizer, RobustToTakesTheWorstIntegratorSetting) {
+  const std::string base = src("models/scenarios");
+  // Parsing: defaults fill what an entry leaves out; the main setting is the simulate default (fixed 1/1200 s).
+  const OptimizationScenario s = parseOptimizationScenario(
+      robustScenario("    - {integrator: see2}\n    - {integrator: fixed_see, fixed_step_s: 0.0004}\n"), "r.yaml", base);
+  ASSERT_EQ(s.robust_to.size(), 2u);
+  EXPECT_EQ(s.robust_to[0].integrator, IntegratorKind::SemiExplicitEuler2);
+  EXPECT_EQ(s.robust_to[0].accuracy, 1e-3);
+  EXPECT_EQ(s.robust_to[1].fixed_step_s, 0.0004);
+  EXPECT_EQ(s.robust_to[1].duration_s, 0.5);
+  try {
+    parseOptimizationScenario(robustScenario("    - {integrator: euler}\n"), "r.yaml", base);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("r.yaml:7:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("euler"), std::string::npos) << e.what();
+  }
+  // Behaviour: the shipped controller walks 0.5 s at 1/1200 s and at 1/2400 s; a 1/50 s step breaks it, and
+  // that run's terms are the sample's.
+  const Eigen::VectorXd x0 = Eigen::VectorXd::Zero(1);
+  const ControllerOptimizer plain(parseOptimizationScenario(robustScenario("    []\n"), "r.yaml", base),
+                                  quietOptions(tmpDir("robust_plain"), 1));
+  const ControllerOptimizer fine(
+      parseOptimizationScenario(robustScenario("    - {integrator: fixed_see, fixed_step_s: 0.000416666666666667}\n"),
+                                "r.yaml", base),
+      quietOptions(tmpDir("robust_fine"), 1));
+  const ControllerOptimizer coarse(
+      parseOptimizationScenario(robustScenario("    - {integrator: fixed_see, fixed_step_s: 0.02}\n"), "r.yaml", base),
+      quietOptions(tmpDir("robust_coarse"), 1));
+  const GaitObjectiveTerms a = plain.evaluateSample(x0), b = fine.evaluateSample(x0), c = coarse.evaluateSample(x0);
+  EXPECT_EQ(a.status, "ok");
+  EXPECT_EQ(b.status, "ok");
+  EXPECT_GE(b.cost, a.cost);
+  EXPECT_NE(c.status, "ok");
+  EXPECT_GT(c.cost, 10 * a.cost);
+}
+
+}  // namespace
+}  // namespace bioloco

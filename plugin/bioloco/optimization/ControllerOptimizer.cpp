@@ -72,17 +72,33 @@ OptimizationScenario parse(const YamlNode& root, const std::string& base_dir) {
   s.initial_controller = loadControllerSetup(s.controller_path);
 
   const YamlNode sim = root["simulation"];
-  sim.expectKeys({"duration_s"}, {"integrator", "accuracy", "fixed_step_s", "check_interval_s"});
+  sim.expectKeys({"duration_s"}, {"integrator", "accuracy", "fixed_step_s", "check_interval_s", "robust_to"});
   s.simulation.duration_s = sim.getDouble("duration_s", Range::positive());
-  if (sim.has("integrator")) {
-    const YamlNode in = sim["integrator"];
-    if (!parseIntegratorKind(in.asString(), &s.simulation.integrator))
-      throw in.error("unknown integrator '" + in.asString() + "' (rkm, rk3, see2, cpodes, fixed_rk2, fixed_see)");
-  }
-  s.simulation.accuracy = sim.getDouble("accuracy", s.simulation.accuracy, Range::positive());
-  s.simulation.fixed_step_s = sim.getDouble("fixed_step_s", s.simulation.fixed_step_s, Range::positive());
+  auto integratorSettings = [](const YamlNode& n, SimulationOptions* o) {
+    if (n.has("integrator")) {
+      const YamlNode in = n["integrator"];
+      if (!parseIntegratorKind(in.asString(), &o->integrator))
+        throw in.error("unknown integrator '" + in.asString() + "' (rkm, rk3, see2, cpodes, fixed_rk2, fixed_see)");
+    }
+    o->accuracy = n.getDouble("accuracy", o->accuracy, Range::positive());
+    o->fixed_step_s = n.getDouble("fixed_step_s", o->fixed_step_s, Range::positive());
+  };
+  integratorSettings(sim, &s.simulation);
   s.simulation.check_interval_s = sim.getDouble("check_interval_s", s.simulation.check_interval_s, Range::positive());
   s.simulation.record_interval_s = 0;
+  if (sim.has("robust_to")) {
+    const YamlNode list = sim["robust_to"];
+    if (!list.isSequence()) throw list.error("expected a list of {integrator, accuracy | fixed_step_s}");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const YamlNode e = list[i];
+      e.expectKeys({"integrator"}, {"accuracy", "fixed_step_s"});
+      SimulationOptions o = s.simulation;
+      o.accuracy = SimulationOptions().accuracy;
+      o.fixed_step_s = SimulationOptions().fixed_step_s;
+      integratorSettings(e, &o);
+      s.robust_to.push_back(o);
+    }
+  }
 
   const YamlNode ob = root["objective"];
   ob.expectKeys({"target_speed_mps"}, {"w_speed", "w_fall", "w_effort", "w_M", "w_L", "w_cot", "failure_cost",
@@ -199,9 +215,21 @@ ControllerOptimizer::ControllerOptimizer(OptimizationScenario scenario, Controll
   auto objective = std::make_shared<const GaitObjective>(scenario_.objective, model->totalMass(),
                                                          scenario_.simulation.duration_s);
   const SimulationOptions sim = scenario_.simulation;
-  evaluation_ = [model, objective, sim](const Eigen::VectorXd&, const ControllerSetup& setup) {
+  const std::vector<SimulationOptions> robust = scenario_.robust_to;
+  evaluation_ = [model, objective, sim, robust](const Eigen::VectorXd&, const ControllerSetup& setup) {
     const ModelDescription local = *model;  // no Simbody or model object is shared between threads
-    return evaluateController(local, setup, sim, *objective);
+    GaitObjectiveTerms worst = evaluateController(local, setup, sim, *objective);
+    // Only samples that walk under the main setting are checked: the worst of several runs of a fallen sample
+    // cannot rank it better.
+    for (const SimulationOptions& o : robust) {
+      if (worst.failed || worst.status != "ok") break;
+      GaitObjectiveTerms t = evaluateController(local, setup, o, *objective);
+      if (t.failed || t.cost > worst.cost) {
+        t.message = "with " + toString(o.integrator) + (t.message.empty() ? "" : ": " + t.message);
+        worst = t;
+      }
+    }
+    return worst;
   };
 }
 
@@ -489,7 +517,17 @@ OptimizationResult ControllerOptimizer::run() {
         leaf("duration_s", formatDoubleExact(scenario_.simulation.duration_s)),
         leaf("integrator", toString(scenario_.simulation.integrator)),
         leaf("accuracy", formatDoubleExact(scenario_.simulation.accuracy)),
+        leaf("fixed_step_s", formatDoubleExact(scenario_.simulation.fixed_step_s)),
     };
+    if (!scenario_.robust_to.empty()) {
+      std::vector<ProvenanceEntry> robust;
+      for (const auto& o : scenario_.robust_to)
+        robust.push_back(leaf(toString(o.integrator), o.integrator == IntegratorKind::FixedSemiExplicitEuler ||
+                                                              o.integrator == IntegratorKind::FixedRungeKutta2
+                                                          ? "fixed_step_s " + formatDoubleExact(o.fixed_step_s)
+                                                          : "accuracy " + formatDoubleExact(o.accuracy)));
+      prov.push_back({"robust_to", "", robust});
+    }
     std::vector<ProvenanceEntry> freeValues;
     for (int i = 0; i < n; ++i) freeValues.push_back(leaf(scenario_.free[i].name, formatDoubleExact(p(i))));
     prov.push_back({"free", "", freeValues});

@@ -48,6 +48,11 @@ struct OptimizationScenario {
   ControllerSetup initial_controller;
   std::vector<FreeParameter> free;
   SimulationOptions simulation;  ///< duration, integrator, accuracy (record_interval_s = 0)
+  /** `simulation.robust_to`: further integrator settings (same duration) a sample must also walk with. A sample
+   *  that runs without falling under `simulation` is re-run under each, and its terms are those of the worst
+   *  (highest-cost) run, so the search cannot exploit one integrator's error. Measured: a controller optimized at
+   *  a fixed 1/1200 s step alone walked 20 s there but fell after 2.6 s with see2 at 1e-3 (docs/optimizer.md). */
+  std::vector<SimulationOptions> robust_to;
   GaitObjectiveWeights objective;
   int population_size = 16;      ///< λ
   int max_generations = 100;     ///< total generations of the run (resume counts those done)

@@ -315,19 +315,25 @@ SimulationSummary GaitSimulation::run(const SimulationOptions& o, CsvTable* ts) 
     for (const auto& m : model_->getMuscles()) sumA2 += m.getActivation(st) * m.getActivation(st);
     ++samples;
   };
+  const bool fixedStep =
+      o.integrator == IntegratorKind::FixedSemiExplicitEuler || o.integrator == IntegratorKind::FixedRungeKutta2;
+  const std::string fixedStepHint = fixedStep ? " (a fixed step too large for a stiff model? try an error-controlled "
+                                                "integrator, e.g. see2; docs/benchmarks.md)"
+                                              : "";
   for (int k = 1; k <= n; ++k) {
     const double t = std::min(k * chunk, o.duration_s);
     try {
       stepper.stepTo(t);
     } catch (const std::exception& e) {
       sum.status = "unstable";
-      sum.reason = std::string("integrator failure at t = ") + std::to_string(integ->getTime()) + " s: " + e.what();
+      sum.reason = std::string("integrator failure at t = ") + std::to_string(integ->getTime()) + " s: " + e.what() +
+                   fixedStepHint;
       break;
     }
     const State& s = integ->getState();
     if (!finite(s)) {
       sum.status = "unstable";
-      sum.reason = "non-finite state at t = " + std::to_string(s.getTime()) + " s";
+      sum.reason = "non-finite state at t = " + std::to_string(s.getTime()) + " s" + fixedStepHint;
       break;
     }
     sys.realize(s, SimTK::Stage::Velocity);

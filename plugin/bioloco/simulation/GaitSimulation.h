@@ -32,12 +32,15 @@ std::string toString(IntegratorKind k);
 /** Options (Ceres style); defaults chosen from docs/benchmarks.md. */
 struct SimulationOptions {
   double duration_s = 10.0;
-  /** SemiExplicitEuler2 at 1e-3: the fastest stable choice for the GH2010 walker (docs/benchmarks.md). */
-  IntegratorKind integrator = IntegratorKind::SemiExplicitEuler2;
+  /** Semi-explicit Euler at a fixed 1/1200 s step: the fastest stable choice for the default (non-stiff) walker,
+   *  like the paper's fixed-step scheme (docs/benchmarks.md, integrator table). A stiff model (e.g.
+   *  gh2010_walker_literal.yaml) needs an error-controlled integrator instead: SemiExplicitEuler2 at 1e-3. */
+  IntegratorKind integrator = IntegratorKind::FixedSemiExplicitEuler;
   /** Relative accuracy of the error-controlled integrators. */
   double accuracy = 1e-3;
-  /** Step of the fixed-step integrators (the paper: 1/2400 s). */
-  double fixed_step_s = 1.0 / 2400;
+  /** Step of the fixed-step integrators (s). The paper uses 1/2400 s; the default walker is stable and within
+   *  ~3 % of a tight reference's mean speed at 1/1200 s (docs/benchmarks.md). */
+  double fixed_step_s = 1.0 / 1200;
   /** Time-series sample interval (s); 0 records nothing. */
   double record_interval_s = 0.01;
   /** Integrator chunk length (s): fall and NaN checks happen at this rate when not recording. */
