@@ -142,10 +142,10 @@ TEST(SimulateCommand, UnstableRunSaysSoAndExitsWith1) {
 namespace bioloco {
 namespace {
 
-// Regression: the shipped controller walks. 5 s, no fall, forward faster than 0.8 m/s.
-TEST(WalkerRegression, ShippedControllerWalksFiveSeconds) {
-  const GaitSimulation sim(src("models/gh2010_walker_literal.yaml"), src("models/controllers/gh2010_walk_balance.yaml"));
-  SimulationOptions o;
+// Regression: the shipped controllers walk. 5 s, no fall, forward faster than 0.8 m/s.
+void expectWalksFiveSeconds(const std::string& model, const std::string& controller, const SimulationOptions& base) {
+  const GaitSimulation sim(src(model), src(controller));
+  SimulationOptions o = base;
   o.duration_s = 5.0;
   o.record_interval_s = 0;
   const SimulationSummary s = sim.run(o);
@@ -154,6 +154,25 @@ TEST(WalkerRegression, ShippedControllerWalksFiveSeconds) {
   EXPECT_NEAR(s.simulated_time_s, 5.0, 1e-9);
   EXPECT_GT(s.mean_speed_mps, 0.8);
   EXPECT_GE(s.steps, 6);
+}
+
+TEST(WalkerRegression, ShippedControllerWalksFiveSeconds) {
+  // The README's main job: the default walker and controller with the default integrator (fixed 1/1200 s).
+  expectWalksFiveSeconds("models/gh2010_walker.yaml", "models/controllers/walk_1.25_default.yaml", {});
+}
+
+TEST(WalkerRegression, ShippedControllerAlsoWalksWithAnErrorControlledIntegrator) {
+  SimulationOptions o;
+  o.integrator = IntegratorKind::SemiExplicitEuler2;
+  o.accuracy = 1e-3;
+  expectWalksFiveSeconds("models/gh2010_walker.yaml", "models/controllers/walk_1.25_default.yaml", o);
+}
+
+TEST(WalkerRegression, HandTunedControllerWalksTheLiteralGh2010Model) {
+  SimulationOptions o;  // the literal model is stiff: an error-controlled integrator
+  o.integrator = IntegratorKind::SemiExplicitEuler2;
+  o.accuracy = 1e-3;
+  expectWalksFiveSeconds("models/gh2010_walker_literal.yaml", "models/controllers/gh2010_walk_balance.yaml", o);
 }
 
 }  // namespace
