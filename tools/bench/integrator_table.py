@@ -64,7 +64,7 @@ def main():
                      for k in ANGLES), default=float("nan"))
         label = f"{acc:g}" if acc else f"1/{round(1/step)} s"
         status = s.get("status", "?")
-        if status == "unstable": dev = early = float("nan")
+        if status == "unstable": dev = early = float("nan"); s["mean_speed_mps"] = "nan"
         print(f"| {integ} | {label} | {status} | {float(s.get('real_time_factor', 'nan')):.2f} | {s.get('integrator_steps')} | "
               f"{s.get('realizations')} | {early:.3g} | {dev:.3g} | {float(s.get('mean_speed_mps', 'nan')):.3f} |")
         sys.stdout.flush()
