@@ -12,26 +12,14 @@ namespace {
 
 std::string src(const std::string& rel) { return std::string(BIOLOCO_SOURCE_DIR) + "/" + rel; }
 
-/** Fastest mode at each instant of a walk integrated with see2 at 1e-3. */
+/** Fastest mode at each instant of a walk. */
 std::vector<StiffnessMode> fastestModes(const std::string& model, const std::string& controller,
                                         const std::vector<double>& times) {
-  const GaitSimulation sim(src(model), src(controller));
-  const SimTK::System& sys = sim.model().getSystem();
-  const SimTK::State s0 = sim.makeInitialState();
-  const auto names = continuousStateNames(sim, s0);
-  SimTK::SemiExplicitEuler2Integrator integ(sys);
-  integ.setAccuracy(1e-3);
-  integ.setMaximumStepSize(sim.controller().maxStepSize());
-  integ.setAllowInterpolation(false);
-  SimTK::TimeStepper stepper(sys, integ);
-  stepper.initialize(s0);
-  std::vector<StiffnessMode> out;
   StiffnessAnalysisOptions o;
   o.num_modes = 1;
-  for (double t : times) {
-    stepper.stepTo(t);
-    out.push_back(analyzeStiffness(sys, integ.getState(), names, o).at(0));
-  }
+  std::vector<StiffnessMode> out;
+  for (const auto& r : analyzeStiffnessAlongWalk(GaitSimulation(src(model), src(controller)), times, o))
+    out.push_back(r.modes.at(0));
   return out;
 }
 

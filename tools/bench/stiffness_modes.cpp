@@ -2,7 +2,6 @@
 // to the given instants and prints the fastest eigenmodes of ∂ẏ/∂y there (simulation/StiffnessAnalysis.h) with the
 // state components that dominate each. An explicit integrator needs a step h ≲ 2/|λ| for the fastest mode.
 // Usage: stiffness_modes MODEL CONTROLLER [t1 t2 ...]   (default times 0.3 0.6 0.9 1.2 s)
-#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -21,22 +20,9 @@ int main(int argc, char** argv) {
   if (times.empty()) times = {0.3, 0.6, 0.9, 1.2};
   std::sort(times.begin(), times.end());
   const bioloco::GaitSimulation sim(argv[1], argv[2]);
-  const SimTK::System& sys = sim.model().getSystem();
-  const SimTK::State s0 = sim.makeInitialState();
-  const auto names = bioloco::continuousStateNames(sim, s0);
-  SimTK::SemiExplicitEuler2Integrator integ(sys);
-  integ.setAccuracy(1e-3);
-  integ.setMaximumStepSize(sim.controller().maxStepSize());
-  integ.setAllowInterpolation(false);
-  SimTK::TimeStepper stepper(sys, integ);
-  stepper.initialize(s0);
-  for (double t : times) {
-    stepper.stepTo(t);
-    const SimTK::State& s = integ.getState();
-    std::printf("t = %.3f s (phases %d %d; steps so far %lld)\n", s.getTime(),
-                static_cast<int>(sim.controller().getPhase(s, 0)), static_cast<int>(sim.controller().getPhase(s, 1)),
-                static_cast<long long>(integ.getNumStepsTaken()));
-    for (const auto& m : bioloco::analyzeStiffness(sys, s, names)) {
+  for (const auto& r : bioloco::analyzeStiffnessAlongWalk(sim, times)) {
+    std::printf("t = %.3f s (phases %d %d; steps so far %lld)\n", r.time_s, r.phase[0], r.phase[1], r.integrator_steps);
+    for (const auto& m : r.modes) {
       std::printf("  λ = %10.1f %+10.1fi  |λ| = %8.1f 1/s :", m.real_per_s, m.imag_per_s, m.magnitude_per_s);
       for (const auto& [name, w] : m.dominant) std::printf(" %s(%.2f)", name.c_str(), w);
       std::printf("\n");

@@ -91,4 +91,30 @@ std::vector<StiffnessMode> analyzeStiffness(const SimTK::System& sys, const SimT
   return modes;
 }
 
+std::vector<StiffnessAtInstant> analyzeStiffnessAlongWalk(const GaitSimulation& sim, std::vector<double> times,
+                                                          const StiffnessAnalysisOptions& options) {
+  std::sort(times.begin(), times.end());
+  const SimTK::System& sys = sim.model().getSystem();
+  const SimTK::State s0 = sim.makeInitialState();
+  const auto names = continuousStateNames(sim, s0);
+  SimTK::SemiExplicitEuler2Integrator integ(sys);
+  integ.setAccuracy(1e-3);
+  integ.setMaximumStepSize(sim.controller().maxStepSize());
+  integ.setAllowInterpolation(false);
+  SimTK::TimeStepper stepper(sys, integ);
+  stepper.initialize(s0);
+  std::vector<StiffnessAtInstant> out;
+  for (double t : times) {
+    stepper.stepTo(t);
+    const SimTK::State& s = integ.getState();
+    StiffnessAtInstant r;
+    r.time_s = s.getTime();
+    for (int leg = 0; leg < 2; ++leg) r.phase[leg] = static_cast<int>(sim.controller().getPhase(s, leg));
+    r.integrator_steps = integ.getNumStepsTaken();
+    r.modes = analyzeStiffness(sys, s, names, options);
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
 }  // namespace bioloco

@@ -40,4 +40,16 @@ std::vector<StiffnessMode> analyzeStiffness(const SimTK::System& system, const S
                                             const std::vector<std::string>& names,
                                             const StiffnessAnalysisOptions& options = {});
 
+/** The modes at one instant of a walk. */
+struct StiffnessAtInstant {
+  double time_s = 0;
+  int phase[2] = {0, 0};          ///< GaitPhase of each leg (as int)
+  long long integrator_steps = 0; ///< steps taken to get there
+  std::vector<StiffnessMode> modes;
+};
+/** Walks the simulation's initial state with SemiExplicitEuler2 at 1e-3 (an integrator that copes with stiff
+ *  models) and analyzes the state at each of `times` (s, increasing). */
+std::vector<StiffnessAtInstant> analyzeStiffnessAlongWalk(const GaitSimulation& sim, std::vector<double> times,
+                                                          const StiffnessAnalysisOptions& options = {});
+
 }  // namespace bioloco
