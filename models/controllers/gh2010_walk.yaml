@@ -1,3 +1,5 @@
+# Model: the literal GH2010 model, models/gh2010_walker_literal.yaml (simulate with --integrator see2); it falls
+# there after 1.22 s, and on the default model too.
 # Geyer & Herr 2010 walking reflex gains under the paper's control laws (Wang et al. 2012, §4.1-4.3).
 #
 # Source: Geyer's release (icoderaven/bio-opt hmodel/nms_model_ControlInit.m), as tabulated in

@@ -1,3 +1,5 @@
+# Model: made and checked on the literal GH2010 model, now models/gh2010_walker_literal.yaml (it was called
+# gh2010_walker.yaml until that name went to the non-stiff default model); simulate it there with --integrator see2.
 # A walking controller for the GH2010 planar walker: Geyer & Herr 2010 reflex gains under the paper's control
 # laws (Wang et al. 2012, §4.1-4.3), hand-tuned in three places so that it walks (see provenance below).
 #
@@ -64,7 +66,7 @@ provenance:
   changes: "s_VAS 0 -> 0.3; stance preparation on (d_SP -10 -> -0.1, sp_pd GLU/HFL K 1/rad, D 0.2 s/rad); c_d 0 -> 0.3"
   search: "s_VAS in {0, 0.3, 0.6, 1.0}, then sp K in {1, 3} x c_v in {0, 0.3}; the first setting that did not fall"
   result: "25 s simulated without falling: 34.87 m at 1.395 m/s, 41 steps, CoT 3.38 J/(kg m) (see2, accuracy 1e-3)"
-  command: "bioloco simulate models/gh2010_walker.yaml --controller models/controllers/gh2010_walk_balance.yaml --duration 25 --integrator see2 --out results/walk"
+  command: "bioloco simulate models/gh2010_walker_literal.yaml --controller models/controllers/gh2010_walk_balance.yaml --duration 25 --integrator see2 --out results/walk"
   date: "2026-12-14"
 
 options:

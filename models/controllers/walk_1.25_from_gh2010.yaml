@@ -1,9 +1,11 @@
+# Model: made and checked on the literal GH2010 model, now models/gh2010_walker_literal.yaml (it was called
+# gh2010_walker.yaml until that name went to the non-stiff default model); simulate it there with --integrator see2.
 # Optimized for 1.25 m/s from the literal GH2010 gains: bioloco optimize from models/controllers/gh2010_walk.yaml
 # (which falls at 1.22 s). Command:
 #   bioloco optimize models/scenarios/walk_1.25.yaml --out results/opt_walk_1.25 --threads 2
 # seed 1, lambda 16, 57 free parameters, 10 s evaluations (see2 1e-3); stopped after 25 generations = 400
 # evaluations, 23.1 min wall on 2 cores; best from generation 17 (272 evaluations): cost 1.888, 10 s at 1.241 m/s.
-# Check: bioloco simulate models/gh2010_walker.yaml --controller models/controllers/walk_1.25_from_gh2010.yaml
+# Check: bioloco simulate models/gh2010_walker_literal.yaml --integrator see2 --controller models/controllers/walk_1.25_from_gh2010.yaml
 #   --duration 20  ->  20 s without falling, 24.19 m at 1.209 m/s, 31 steps, CoT 3.66 J/(kg m).
 # Convergence: docs/figures/opt_walk_1.25_from_gh2010_convergence.png; the provenance block is the optimizer's own.
 # Best controller so far of bioloco optimize (written atomically each generation).

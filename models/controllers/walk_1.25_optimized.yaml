@@ -1,7 +1,9 @@
+# Model: made and checked on the literal GH2010 model, now models/gh2010_walker_literal.yaml (it was called
+# gh2010_walker.yaml until that name went to the non-stiff default model); simulate it there with --integrator see2.
 # Optimized for 1.25 m/s: bioloco optimize from the hand-tuned walking controller gh2010_walk_balance.yaml.
 # Command: bioloco optimize models/scenarios/walk_1.25_from_balance.yaml --out results/opt_walk_1.25b --threads 2
 #          (stopped after 14 generations, i.e. 224 evaluations, 23.5 min wall on 2 cores; best from generation 10)
-# Check:   bioloco simulate models/gh2010_walker.yaml --controller models/controllers/walk_1.25_optimized.yaml
+# Check:   bioloco simulate models/gh2010_walker_literal.yaml --integrator see2 --controller models/controllers/walk_1.25_optimized.yaml
 #          --duration 20  ->  20 s without falling, 24.97 m at 1.249 m/s, 30 steps, CoT 3.55 J/(kg m) (see2 1e-3)
 # Convergence: docs/figures/opt_walk_1.25_convergence.png; the provenance block below is the optimizer's own.
 # Best controller so far of bioloco optimize (written atomically each generation).
