@@ -14,6 +14,10 @@ source: "Geyer H, Herr H (2010) IEEE TNSRE 18(3):263-273; parameters from hmodel
 
 gravity_mps2: [0, -9.81, 0]          # [code] g = 9.81 m/s^2
 
+# This model is stiff (fastest mode 37 000-89 000 1/s): bioloco simulate and the optimizer use this integrator
+# unless told otherwise (the default, a fixed 1/1200 s step, is unstable here). docs/benchmarks.md.
+simulation: {integrator: see2, accuracy: 1.0e-3}
+
 # Masses [code]: HAT 53.5, thigh 8.5, shank 3.5, foot 1.25 kg; total 80 kg (BW = 784.8 N).
 # Planar inertias about the COM [code]: HAT 3, thigh 0.15, shank 0.05, foot 0.005 kg m^2 (about z).
 # [inferred] Out-of-plane moments (x, y) do not act in a planar model; they are set equal to Izz so that the

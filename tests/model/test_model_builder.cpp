@@ -65,7 +65,8 @@ std::vector<std::string> yamlContentLines(const std::string& path) {
 }
 
 TEST(ModelBuilder, DefaultWalkerIsTheLiteralOneWithFourNumericsConstants) {
-  // gh2010_walker.yaml = gh2010_walker_literal.yaml except its name and the four [numerics] values.
+  // gh2010_walker.yaml = gh2010_walker_literal.yaml except its name, the four [numerics] values and the literal
+  // model's integrator recommendation.
   const auto def = yamlContentLines(sourcePath("models/gh2010_walker.yaml"));
   const auto lit = yamlContentLines(sourcePath("models/gh2010_walker_literal.yaml"));
   std::vector<std::string> onlyDefault, onlyLiteral;
@@ -78,7 +79,8 @@ TEST(ModelBuilder, DefaultWalkerIsTheLiteralOneWithFourNumericsConstants) {
                                                   "  vertical_max_velocity_mps: 3.0", "  horizontal_max_velocity_mps: 0.3",
                                                   "name: gh2010_walker"};
   const std::vector<std::string> expectLiteral = {"  max_velocity_deg_per_s: 1", "  vertical_max_velocity_mps: 0.03",
-                                                  "  horizontal_max_velocity_mps: 0.03", "name: gh2010_walker_literal"};
+                                                  "  horizontal_max_velocity_mps: 0.03", "name: gh2010_walker_literal",
+                                                  "simulation: {integrator: see2, accuracy: 1.0e-3}"};
   auto sorted = [](std::vector<std::string> v) {
     std::sort(v.begin(), v.end());
     return v;
@@ -88,6 +90,11 @@ TEST(ModelBuilder, DefaultWalkerIsTheLiteralOneWithFourNumericsConstants) {
 
   const ModelDescription d = loadModelDescription(sourcePath("models/gh2010_walker.yaml"));
   const ModelDescription l = loadModelDescription(sourcePath("models/gh2010_walker_literal.yaml"));
+  EXPECT_FALSE(d.integrator_hint.has_value());
+  ASSERT_TRUE(l.integrator_hint.has_value());
+  EXPECT_EQ(l.integrator_hint->integrator, IntegratorKind::SemiExplicitEuler2);
+  EXPECT_EQ(*l.integrator_hint->accuracy, 1e-3);
+  EXPECT_FALSE(l.integrator_hint->fixed_step_s.has_value());
   EXPECT_EQ(d.muscle_set.curves.fiber_damping, 0.1);
   EXPECT_EQ(l.muscle_set.curves.fiber_damping, 0.0);
   EXPECT_EQ(d.contact->vertical_max_velocity_mps, 3.0);
@@ -214,6 +221,13 @@ TEST(ModelBuilder, MuscleOptionsOverrideTheSetAndAreChecked) {
   EXPECT_NE(e.find("bad.yaml:14:"), std::string::npos) << e;
   EXPECT_NE(e.find("fiber_dampin"), std::string::npos) << e;
   EXPECT_NE(e.find("fiber_damping"), std::string::npos) << e;  // the "did you mean" hint
+}
+
+TEST(ModelBuilder, UnknownIntegratorInTheSimulationBlockNamesFileLineAndKey) {
+  const std::string e = errorOf(minimal("pin", "simulation: {integrator: euler}\n"));
+  EXPECT_NE(e.find("bad.yaml:12:"), std::string::npos) << e;
+  EXPECT_NE(e.find("simulation.integrator"), std::string::npos) << e;
+  EXPECT_NE(e.find("see2"), std::string::npos) << e;
 }
 
 TEST(ModelBuilder, MissingKeyNamesFileLineAndKey) {

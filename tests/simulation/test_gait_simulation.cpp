@@ -112,6 +112,19 @@ TEST(SimulateCommand, WritesTimeSeriesThenSummary) {
   EXPECT_NE(read(out + "/timeseries.csv").find("SOL_r_u"), std::string::npos);
 }
 
+TEST(SimulateCommand, WithoutIntegratorUsesTheModelsRecommendationElseTheDefault) {
+  const std::string lit = tmpDir("cli_hint_literal"), def = tmpDir("cli_hint_default"), over = tmpDir("cli_hint_over");
+  const std::string ctrl = " --controller " + src("models/controllers/gh2010_walk_balance.yaml") + " --duration 0.3";
+  ASSERT_EQ(runCli("simulate " + src("models/gh2010_walker_literal.yaml") + ctrl + " --out " + lit), 0);
+  EXPECT_NE(read(lit + "/summary.yaml").find("integrator: see2\naccuracy: 0.001\n"), std::string::npos)
+      << read(lit + "/summary.yaml");
+  ASSERT_EQ(runCli("simulate " + src("models/gh2010_walker.yaml") + ctrl + " --out " + def), 0);
+  EXPECT_NE(read(def + "/summary.yaml").find("integrator: fixed_see"), std::string::npos);
+  ASSERT_EQ(runCli("simulate " + src("models/gh2010_walker_literal.yaml") + ctrl + " --accuracy 1e-4 --out " + over), 0);
+  EXPECT_NE(read(over + "/summary.yaml").find("integrator: see2\naccuracy: 0.0001"), std::string::npos)
+      << read(over + "/summary.yaml");
+}
+
 TEST(SimulateCommand, BadInputExitsWith2AndWritesNoSummary) {
   const std::string out = tmpDir("cli_bad");
   EXPECT_EQ(runCli("simulate " + src("models/gh2010_walker.yaml") + " --controller /nonexistent.yaml --out " + out), 2);

@@ -15,8 +15,8 @@ const char* kHelp =
     "\n"
     "Simulates the model driven by the reflex controller from the controller file's initial state.\n"
     "  --duration S          simulated time (default 10)\n"
-    "  --integrator NAME     fixed_see (default) | see2 | rkm | rk3 | cpodes | fixed_rk2; a stiff model such as\n"
-    "                        gh2010_walker_literal.yaml needs an error-controlled one (see2)\n"
+    "  --integrator NAME     fixed_see | see2 | rkm | rk3 | cpodes | fixed_rk2; default: the model file's\n"
+    "                        simulation: block if it has one (gh2010_walker_literal.yaml: see2 1e-3), else fixed_see\n"
     "  --accuracy A          error-controlled integrators (default 1e-3)\n"
     "  --fixed-step S        fixed-step integrators (default 1/1200; the paper: 1/2400)\n"
     "  --record-interval S   time-series sample interval (default 0.01; 0 = summary only)\n"
@@ -43,6 +43,7 @@ std::string yamlSummary(const SimulationSummary& s, const std::string& model, co
   y << "# bioloco simulate summary (written last: its presence means the run finished)\n"
     << "model: " << quoted(model) << "\ncontroller: " << quoted(controller) << "\n"
     << "integrator: " << toString(o.integrator) << "\naccuracy: " << o.accuracy << "\n"
+    << "fixed_step_s: " << o.fixed_step_s << "\n"
     << "status: " << s.status << "\n"
     << "reason: " << quoted(s.reason) << "\n"
     << "fell: " << (s.fell ? "true" : "false") << "\n"
@@ -81,7 +82,10 @@ int runSimulate(int argc, char** argv) {
   o.duration_s = cl.getDouble("--duration", o.duration_s);
   if (!(o.duration_s > 0)) throw InputError("--duration must be > 0");
   if (cl.has("--integrator") && !parseIntegratorKind(cl.get("--integrator", ""), &o.integrator))
-    throw InputError("--integrator: unknown '" + cl.get("--integrator", "") + "' (rkm, rk3, see2, cpodes, fixed_rk2, fixed_see)");
+    throw InputError("--integrator: unknown '" + cl.get("--integrator", "") + "' (" + integratorKindNames() + ")");
+  const GaitSimulation sim(model, controller);
+  // No --integrator: the model file's recommendation (e.g. a stiff model's error-controlled integrator), if any.
+  if (!cl.has("--integrator")) applyIntegratorHint(sim.model().getDescription(), &o);
   o.accuracy = cl.getDouble("--accuracy", o.accuracy);
   o.fixed_step_s = cl.getDouble("--fixed-step", o.fixed_step_s);
   o.record_interval_s = cl.getDouble("--record-interval", o.record_interval_s);
@@ -89,7 +93,6 @@ int runSimulate(int argc, char** argv) {
   if (!(o.accuracy > 0) || !(o.fixed_step_s > 0) || o.record_interval_s < 0)
     throw InputError("--accuracy and --fixed-step must be > 0, --record-interval ≥ 0");
 
-  const GaitSimulation sim(model, controller);
   std::filesystem::create_directories(out);
   std::filesystem::remove(out + "/summary.yaml");  // a stale summary must not vouch for this run
   std::fprintf(stderr, "[simulate] %s + %s: %.2f s with %s\n", model.c_str(), controller.c_str(), o.duration_s,

@@ -121,12 +121,23 @@ void requireUnique(std::set<std::string>& seen, const YamlNode& n, const std::st
 
 ModelDescription parse(const YamlNode& root, const std::string& base_dir) {
   root.expectKeys({"format", "gravity_mps2", "bodies"},
-                  {"name", "source", "coordinates", "contact", "muscles", "soft_limits", "default_pose"});
+                  {"name", "source", "coordinates", "contact", "muscles", "soft_limits", "default_pose", "simulation"});
   root.expectFormat("bioloco-model/1");
   ModelDescription d;
   d.name = root.getString("name", "");
   d.source = root.getString("source", "");
   d.gravity_mps2 = vec3(root["gravity_mps2"]);
+  if (root.has("simulation")) {
+    const YamlNode sim = root["simulation"];
+    sim.expectKeys({"integrator"}, {"accuracy", "fixed_step_s"});
+    IntegratorHint h;
+    if (!parseIntegratorKind(sim.getString("integrator"), &h.integrator))
+      throw sim["integrator"].error("unknown integrator '" + sim.getString("integrator") + "' (" +
+                                    integratorKindNames() + ")");
+    if (sim.has("accuracy")) h.accuracy = sim.getDouble("accuracy", Range::positive());
+    if (sim.has("fixed_step_s")) h.fixed_step_s = sim.getDouble("fixed_step_s", Range::positive());
+    d.integrator_hint = h;
+  }
 
   // Bodies, parents first.
   std::set<std::string> names;

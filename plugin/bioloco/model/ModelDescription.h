@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "bioloco/muscle/MuscleSet.h"
+#include "bioloco/simulation/IntegratorKind.h"
 
 namespace bioloco {
 
@@ -94,6 +95,14 @@ struct SoftLimitDescription {
   double max_velocity_rad_per_s = 0;
 };
 
+/** The model file's `simulation:` block: the integrator a model needs (e.g. a stiff model: an error-controlled
+ *  one). `bioloco simulate` and the optimizer use it when the command line / scenario name no integrator. */
+struct IntegratorHint {
+  IntegratorKind integrator = IntegratorKind::FixedSemiExplicitEuler;
+  std::optional<double> accuracy;      ///< error-controlled integrators
+  std::optional<double> fixed_step_s;  ///< fixed-step integrators (s)
+};
+
 struct ModelDescription {
   std::string name, source;
   std::string file;                            ///< the model file read ("" when parsed from text)
@@ -106,6 +115,7 @@ struct ModelDescription {
   MuscleSet muscle_set;                        ///< loaded from muscle_set_path
   std::vector<LegDescription> legs;
   std::vector<SoftLimitDescription> soft_limits;
+  std::optional<IntegratorHint> integrator_hint;  ///< the `simulation:` block, if any
   /** Default pose: coordinate name → value (inner angle in rad, or m). Unlisted coordinates keep q = 0. */
   std::map<std::string, double> default_pose;
 

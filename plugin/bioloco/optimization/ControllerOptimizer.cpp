@@ -78,11 +78,13 @@ OptimizationScenario parse(const YamlNode& root, const std::string& base_dir) {
     if (n.has("integrator")) {
       const YamlNode in = n["integrator"];
       if (!parseIntegratorKind(in.asString(), &o->integrator))
-        throw in.error("unknown integrator '" + in.asString() + "' (rkm, rk3, see2, cpodes, fixed_rk2, fixed_see)");
+        throw in.error("unknown integrator '" + in.asString() + "' (" + integratorKindNames() + ")");
     }
     o->accuracy = n.getDouble("accuracy", o->accuracy, Range::positive());
     o->fixed_step_s = n.getDouble("fixed_step_s", o->fixed_step_s, Range::positive());
   };
+  // No integrator named: the model file's recommendation, if any (as bioloco simulate does).
+  if (!sim.has("integrator")) applyIntegratorHint(loadModelDescription(s.model_path), &s.simulation);
   integratorSettings(sim, &s.simulation);
   s.simulation.check_interval_s = sim.getDouble("check_interval_s", s.simulation.check_interval_s, Range::positive());
   s.simulation.record_interval_s = 0;

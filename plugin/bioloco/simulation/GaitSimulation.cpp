@@ -28,7 +28,7 @@ std::unique_ptr<SimTK::Integrator> makeIntegrator(const SimulationOptions& o, co
       integ = std::make_unique<SimTK::SemiExplicitEulerIntegrator>(sys, o.fixed_step_s);
       break;
   }
-  if (o.integrator == IntegratorKind::FixedRungeKutta2 || o.integrator == IntegratorKind::FixedSemiExplicitEuler) {
+  if (isFixedStep(o.integrator)) {
     integ->setFixedStepSize(std::min(o.fixed_step_s, maxStep));
   } else {
     integ->setAccuracy(o.accuracy);
@@ -45,28 +45,13 @@ bool finite(const State& s) {
 }
 }  // namespace
 
-bool parseIntegratorKind(const std::string& n, IntegratorKind* out) {
-  if (n == "rkm") *out = IntegratorKind::RungeKuttaMerson;
-  else if (n == "rk3") *out = IntegratorKind::RungeKutta3;
-  else if (n == "see2") *out = IntegratorKind::SemiExplicitEuler2;
-  else if (n == "cpodes") *out = IntegratorKind::CPodesBdf;
-  else if (n == "fixed_rk2") *out = IntegratorKind::FixedRungeKutta2;
-  else if (n == "fixed_see") *out = IntegratorKind::FixedSemiExplicitEuler;
-  else return false;
-  return true;
+void applyIntegratorHint(const ModelDescription& model, SimulationOptions* o) {
+  if (!model.integrator_hint) return;
+  o->integrator = model.integrator_hint->integrator;
+  if (model.integrator_hint->accuracy) o->accuracy = *model.integrator_hint->accuracy;
+  if (model.integrator_hint->fixed_step_s) o->fixed_step_s = *model.integrator_hint->fixed_step_s;
 }
 
-std::string toString(IntegratorKind k) {
-  switch (k) {
-    case IntegratorKind::RungeKuttaMerson: return "rkm";
-    case IntegratorKind::RungeKutta3: return "rk3";
-    case IntegratorKind::SemiExplicitEuler2: return "see2";
-    case IntegratorKind::CPodesBdf: return "cpodes";
-    case IntegratorKind::FixedRungeKutta2: return "fixed_rk2";
-    case IntegratorKind::FixedSemiExplicitEuler: return "fixed_see";
-  }
-  return "?";
-}
 
 GaitInitialState loadGaitInitialState(const std::string& path) {
   const YamlNode root = YamlNode::loadFile(path);
@@ -315,8 +300,7 @@ SimulationSummary GaitSimulation::run(const SimulationOptions& o, CsvTable* ts) 
     for (const auto& m : model_->getMuscles()) sumA2 += m.getActivation(st) * m.getActivation(st);
     ++samples;
   };
-  const bool fixedStep =
-      o.integrator == IntegratorKind::FixedSemiExplicitEuler || o.integrator == IntegratorKind::FixedRungeKutta2;
+  const bool fixedStep = isFixedStep(o.integrator);
   const std::string fixedStepHint = fixedStep ? " (a fixed step too large for a stiff model? try an error-controlled "
                                                 "integrator, e.g. see2; docs/benchmarks.md)"
                                               : "";

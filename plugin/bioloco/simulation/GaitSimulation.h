@@ -13,6 +13,7 @@
 #include "bioloco/control/ReflexController.h"
 #include "bioloco/io/CsvTable.h"
 #include "bioloco/model/MusculoskeletalModel.h"
+#include "bioloco/simulation/IntegratorKind.h"
 
 namespace bioloco {
 
@@ -24,10 +25,6 @@ struct GaitInitialState {
 /** Reads the `initial_state` block of a controller file; unknown coordinates are checked against the model. */
 GaitInitialState loadGaitInitialState(const std::string& controller_path);
 
-/** Simbody integrator choices. */
-enum class IntegratorKind { RungeKuttaMerson, RungeKutta3, SemiExplicitEuler2, CPodesBdf, FixedRungeKutta2, FixedSemiExplicitEuler };
-bool parseIntegratorKind(const std::string& name, IntegratorKind* out);  ///< rkm | rk3 | see2 | cpodes | fixed_rk2 | fixed_see
-std::string toString(IntegratorKind k);
 
 /** Options (Ceres style); defaults chosen from docs/benchmarks.md. */
 struct SimulationOptions {
@@ -53,6 +50,10 @@ struct SimulationOptions {
   /** End the run as soon as it has fallen. */
   bool stop_on_fall = true;
 };
+
+/** Applies a model file's `simulation:` block (integrator, and accuracy / fixed step if given) to `options`;
+ *  no-op when the model has none. Callers apply it only when the user named no integrator. */
+void applyIntegratorHint(const ModelDescription& model, SimulationOptions* options);
 
 /** What one run produced. */
 struct SimulationSummary {
