@@ -95,8 +95,11 @@ int runSimulate(int argc, char** argv) {
 
   std::filesystem::create_directories(out);
   std::filesystem::remove(out + "/summary.yaml");  // a stale summary must not vouch for this run
-  std::fprintf(stderr, "[simulate] %s + %s: %.2f s with %s\n", model.c_str(), controller.c_str(), o.duration_s,
-               toString(o.integrator).c_str());
+  char setting[64];
+  if (isFixedStep(o.integrator)) std::snprintf(setting, sizeof setting, "step %.4g s = 1/%.0f s", o.fixed_step_s, 1 / o.fixed_step_s);
+  else std::snprintf(setting, sizeof setting, "accuracy %g", o.accuracy);
+  std::fprintf(stderr, "[simulate] %s + %s: %.2f s with %s (%s)\n", model.c_str(), controller.c_str(), o.duration_s,
+               toString(o.integrator).c_str(), setting);
   CsvTable ts(sim.timeSeriesColumns());
   const SimulationSummary s = sim.run(o, o.record_interval_s > 0 ? &ts : nullptr);
   if (o.record_interval_s > 0) ts.write(out + "/timeseries.csv");
