@@ -72,6 +72,7 @@ MusculoskeletalModel::MusculoskeletalModel(const ModelDescription& d, const Exci
     if (parent == bodies_.end()) throw InputError("body '" + b.name + "': unknown parent '" + b.parent + "'");
     bodies_[b.name] = makeMobilizer(parent->second, b);
   }
+  massCenter_ = MassCenter(matter_);
 
   for (const CoordinateDescription& c : d.coordinates)
     coordinates_[c.name] = JointCoordinate(c.name, lookup(bodies_, c.body, "body"), c.q_index, c.offset, c.sign);
@@ -195,12 +196,8 @@ double MusculoskeletalModel::equilibrateMuscles(SimTK::State& s) const {
 }
 
 double MusculoskeletalModel::getTotalMass() const { return description_.totalMass(); }
-Vec3 MusculoskeletalModel::getCenterOfMass(const SimTK::State& s) const {
-  return matter_.calcSystemMassCenterLocationInGround(s);
-}
-Vec3 MusculoskeletalModel::getCenterOfMassVelocity(const SimTK::State& s) const {
-  return matter_.calcSystemMassCenterVelocityInGround(s);
-}
+Vec3 MusculoskeletalModel::getCenterOfMass(const SimTK::State& s) const { return massCenter_.location(s); }
+Vec3 MusculoskeletalModel::getCenterOfMassVelocity(const SimTK::State& s) const { return massCenter_.velocity(s); }
 Vec3 MusculoskeletalModel::getGroundReactionForce(const SimTK::State& s, const std::string& foot) const {
   return getContact().getBodyForce(s, getBody(foot).getMobilizedBodyIndex());
 }
