@@ -7,7 +7,7 @@
 #     105 Hz oscillation (|lambda| ~ 660 1/s) and the heel-pad damping at 1 cm penetration is 260 N s/m;
 #   - contact horizontal_max_velocity_mps 0.03 -> 0.3: the same damping in the stick spring, a ~11 000 1/s mode
 #     of the tilted foot during push-off;
-#   - soft_limits max_velocity_deg_per_s 1 -> 30: the same form of damping in the joint limits (a 16 000 1/s
+#   - soft_limits max_velocity_deg_per_s 1 -> 30: the same form of damping in the joint limits (a mode of up to 22 000 1/s
 #     mode of the foot against its ankle limit);
 #   - muscles options fiber_damping 0 -> 0.1 (Millard et al. 2013; OpenSim Millard2012EquilibriumMuscle's
 #     default): a lightly activated GH2010 fiber is a 3 000-20 000 1/s mode (rate ~ v_max*k_SE/((1+K)*a*f_L)).
