@@ -524,8 +524,7 @@ OptimizationResult ControllerOptimizer::run() {
     if (!scenario_.robust_to.empty()) {
       std::vector<ProvenanceEntry> robust;
       for (const auto& o : scenario_.robust_to)
-        robust.push_back(leaf(toString(o.integrator), o.integrator == IntegratorKind::FixedSemiExplicitEuler ||
-                                                              o.integrator == IntegratorKind::FixedRungeKutta2
+        robust.push_back(leaf(toString(o.integrator), isFixedStep(o.integrator)
                                                           ? "fixed_step_s " + formatDoubleExact(o.fixed_step_s)
                                                           : "accuracy " + formatDoubleExact(o.accuracy)));
       prov.push_back({"robust_to", "", robust});

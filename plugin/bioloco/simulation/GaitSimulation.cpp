@@ -52,7 +52,6 @@ void applyIntegratorHint(const ModelDescription& model, SimulationOptions* o) {
   if (model.integrator_hint->fixed_step_s) o->fixed_step_s = *model.integrator_hint->fixed_step_s;
 }
 
-
 GaitInitialState loadGaitInitialState(const std::string& path) {
   const YamlNode root = YamlNode::loadFile(path);
   GaitInitialState init;
@@ -300,8 +299,7 @@ SimulationSummary GaitSimulation::run(const SimulationOptions& o, CsvTable* ts) 
     for (const auto& m : model_->getMuscles()) sumA2 += m.getActivation(st) * m.getActivation(st);
     ++samples;
   };
-  const bool fixedStep = isFixedStep(o.integrator);
-  const std::string fixedStepHint = fixedStep ? " (a fixed step too large for a stiff model? try an error-controlled "
+  const std::string fixedStepHint = isFixedStep(o.integrator) ? " (a fixed step too large for a stiff model? try an error-controlled "
                                                 "integrator, e.g. see2; docs/benchmarks.md)"
                                               : "";
   for (int k = 1; k <= n; ++k) {
