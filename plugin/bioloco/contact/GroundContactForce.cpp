@@ -124,9 +124,9 @@ class GroundContactForce::Impl : public SimTK::Force::Custom::Implementation {
 
 GroundContactForce::GroundContactForce(SimTK::GeneralForceSubsystem& forces, const SimTK::SimbodyMatterSubsystem& matter,
                                        const std::vector<GroundContactPoint>& points, const GroundContactParameters& p)
-    : SimTK::Force::Custom(forces, new Impl(forces, matter, points, p)) {
-  impl_ = &static_cast<const Impl&>(getImplementation());
-}
+    : CustomForceHandle(forces, new Impl(forces, matter, points, p)) {}
+
+const GroundContactForce::Impl& GroundContactForce::impl() const { return implementationAs<Impl>(); }
 
 int GroundContactForce::getNumPoints() const { return static_cast<int>(impl().points_.size()); }
 const GroundContactPoint& GroundContactForce::getPoint(int i) const { return impl().points_.at(i); }

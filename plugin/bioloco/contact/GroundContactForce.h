@@ -26,6 +26,8 @@
 
 #include <Simbody.h>
 
+#include "bioloco/model/CustomForceHandle.h"
+
 namespace bioloco {
 
 /** Constants of the law, in SI units (from the model YAML; GH2010 values in models/gh2010_walker.yaml). */
@@ -69,7 +71,7 @@ struct GroundContactState {
   std::vector<SimTK::Vec2> anchor_m;
 };
 
-class GroundContactForce : public SimTK::Force::Custom {
+class GroundContactForce : public CustomForceHandle {
  public:
   GroundContactForce(SimTK::GeneralForceSubsystem& forces, const SimTK::SimbodyMatterSubsystem& matter,
                      const std::vector<GroundContactPoint>& points, const GroundContactParameters& parameters);
@@ -101,10 +103,7 @@ class GroundContactForce : public SimTK::Force::Custom {
   class Impl;
 
  private:
-  /** The implementation, looked up once: Force::Custom::getImplementation() costs a dynamic_cast per call in
-   *  Debian's Simbody build, and handles are read at every realization (docs/benchmarks.md). */
-  const Impl& impl() const { return *impl_; }
-  const Impl* impl_ = nullptr;
+  const Impl& impl() const;
 };
 
 }  // namespace bioloco

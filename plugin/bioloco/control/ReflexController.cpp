@@ -289,9 +289,9 @@ class ReflexController::Impl : public SimTK::Force::Custom::Implementation, publ
 
 ReflexController::ReflexController(SimTK::GeneralForceSubsystem& forces, const SimTK::SimbodyMatterSubsystem& matter,
                                    const ReflexControllerWiring& wiring, const ReflexControllerParameters& parameters)
-    : SimTK::Force::Custom(forces, new Impl(forces, matter, wiring, parameters)) {
-  impl_ = &static_cast<const Impl&>(getImplementation());
-}
+    : CustomForceHandle(forces, new Impl(forces, matter, wiring, parameters)) {}
+
+const ReflexController::Impl& ReflexController::impl() const { return implementationAs<Impl>(); }
 
 const ExcitationSource& ReflexController::excitationSource() const { return impl(); }
 void ReflexController::initialize(State& s) const { impl().initialize(s); }

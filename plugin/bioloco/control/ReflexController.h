@@ -19,6 +19,8 @@
 
 #include <Simbody.h>
 
+#include "bioloco/model/CustomForceHandle.h"
+
 #include "bioloco/control/GaitPhase.h"
 #include "bioloco/control/ReflexControllerParameters.h"
 #include "bioloco/model/JointCoordinate.h"
@@ -63,7 +65,7 @@ struct ReflexLegState {
   double theta_lto_rad = 0;        ///< Θ held at the start of swing (lift-off)
 };
 
-class ReflexController : public SimTK::Force::Custom {
+class ReflexController : public CustomForceHandle {
  public:
   /** Adds the controller to `forces`. The excitation source answers the channels given in the wiring; the
    *  controller's own order (getExcitations) is leg-major, MuscleType order: index = leg·8 + type. */
@@ -94,10 +96,7 @@ class ReflexController : public SimTK::Force::Custom {
   class Impl;
 
  private:
-  /** The implementation, looked up once: Force::Custom::getImplementation() costs a dynamic_cast per call in
-   *  Debian's Simbody build, and handles are read at every realization (docs/benchmarks.md). */
-  const Impl& impl() const { return *impl_; }
-  const Impl* impl_ = nullptr;
+  const Impl& impl() const;
 };
 
 }  // namespace bioloco

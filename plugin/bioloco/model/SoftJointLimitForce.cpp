@@ -47,9 +47,9 @@ double SoftJointLimitForce::torque(const SoftJointLimitParameters& p, double phi
 SoftJointLimitForce::SoftJointLimitForce(SimTK::GeneralForceSubsystem& forces,
                                          const SimTK::SimbodyMatterSubsystem& matter,
                                          const JointCoordinate& coordinate, const SoftJointLimitParameters& p)
-    : SimTK::Force::Custom(forces, new Impl(forces, matter, coordinate, p)) {
-  impl_ = &static_cast<const Impl&>(getImplementation());
-}
+    : CustomForceHandle(forces, new Impl(forces, matter, coordinate, p)) {}
+
+const SoftJointLimitForce::Impl& SoftJointLimitForce::impl() const { return implementationAs<Impl>(); }
 
 double SoftJointLimitForce::getTorque(const State& s) const { return impl().torqueAt(s); }
 double SoftJointLimitForce::getIntegratedSquaredTorque(const State& s) const {

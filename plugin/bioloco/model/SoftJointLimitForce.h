@@ -13,6 +13,8 @@
 
 #include <Simbody.h>
 
+#include "bioloco/model/CustomForceHandle.h"
+
 #include "bioloco/model/JointCoordinate.h"
 
 namespace bioloco {
@@ -25,7 +27,7 @@ struct SoftJointLimitParameters {
   double max_velocity_rad_per_s = 0.0;  ///< ω_max (GH2010: 1°/s = 0.01745 rad/s)
 };
 
-class SoftJointLimitForce : public SimTK::Force::Custom {
+class SoftJointLimitForce : public CustomForceHandle {
  public:
   SoftJointLimitForce(SimTK::GeneralForceSubsystem& forces, const SimTK::SimbodyMatterSubsystem& matter,
                       const JointCoordinate& coordinate, const SoftJointLimitParameters& parameters);
@@ -43,10 +45,7 @@ class SoftJointLimitForce : public SimTK::Force::Custom {
   class Impl;
 
  private:
-  /** The implementation, looked up once: Force::Custom::getImplementation() costs a dynamic_cast per call in
-   *  Debian's Simbody build, and handles are read at every realization (docs/benchmarks.md). */
-  const Impl& impl() const { return *impl_; }
-  const Impl* impl_ = nullptr;
+  const Impl& impl() const;
 };
 
 }  // namespace bioloco

@@ -119,10 +119,10 @@ MusculotendonForce::MusculotendonForce(SimTK::GeneralForceSubsystem& forces,
                                        const MetabolicEnergyModel& metabolics,
                                        const std::vector<JointCoordinate>& coordinates,
                                        const ExcitationSource* excitation, int channel)
-    : SimTK::Force::Custom(forces,
-                           new Impl(forces, matter, parameters, curves, metabolics, coordinates, excitation, channel)) {
-  impl_ = &static_cast<const Impl&>(getImplementation());
-}
+    : CustomForceHandle(forces,
+                        new Impl(forces, matter, parameters, curves, metabolics, coordinates, excitation, channel)) {}
+
+const MusculotendonForce::Impl& MusculotendonForce::impl() const { return implementationAs<Impl>(); }
 
 const MusculotendonParameters& MusculotendonForce::getParameters() const { return impl().p_; }
 const MuscleCurveParameters& MusculotendonForce::getCurves() const { return impl().c_; }

@@ -17,6 +17,8 @@
 
 #include <Simbody.h>
 
+#include "bioloco/model/CustomForceHandle.h"
+
 #include "bioloco/metrics/MetabolicEnergyModel.h"
 #include "bioloco/model/JointCoordinate.h"
 #include "bioloco/muscle/ExcitationSource.h"
@@ -35,7 +37,7 @@ struct MusculotendonOutputs {
   std::vector<double> moment_arms_m;     ///< r(φ) per attachment
 };
 
-class MusculotendonForce : public SimTK::Force::Custom {
+class MusculotendonForce : public CustomForceHandle {
  public:
   /** Creates the element in `forces`. `coordinates[i]` is the coordinate of `parameters.joints[i]`.
    *  `excitation` (may be null) must outlive the System; `channel` selects this MTU's excitation.
@@ -70,10 +72,7 @@ class MusculotendonForce : public SimTK::Force::Custom {
   class Impl;
 
  private:
-  /** The implementation, looked up once: Force::Custom::getImplementation() costs a dynamic_cast per call in
-   *  Debian's Simbody build, and handles are read at every realization (docs/benchmarks.md). */
-  const Impl& impl() const { return *impl_; }
-  const Impl* impl_ = nullptr;
+  const Impl& impl() const;
 };
 
 }  // namespace bioloco
