@@ -133,6 +133,16 @@ void writeFixture(const fs::path& dir, double mass) {
                                       << "status: ok\nmean_speed_mps: 1.3\n";
 }
 
+/** A fresh folder `name` in the temp dir holding the synthetic result "synth" (80 kg), and options for it. */
+fs::path freshSyntheticResult(const std::string& name, ValidationOptions* o) {
+  const fs::path base = fs::temp_directory_path() / name;
+  fs::remove_all(base);
+  writeFixture(base / "synth", 80.0);
+  o->reference_dir = kData;
+  o->cycles.transient_s = 2.0;
+  return base;
+}
+
 std::string slurp(const fs::path& p) {
   std::ifstream in(p);
   std::stringstream s;
@@ -141,12 +151,8 @@ std::string slurp(const fs::path& p) {
 }
 
 TEST(ValidationReport, SyntheticResultGivesExpectedNumbers) {
-  const fs::path base = fs::temp_directory_path() / "bioloco_validate_test";
-  fs::remove_all(base);
-  writeFixture(base / "synth", 80.0);
   ValidationOptions o;
-  o.reference_dir = kData;
-  o.cycles.transient_s = 2.0;
+  const fs::path base = freshSyntheticResult("bioloco_validate_test", &o);
   o.cycles.source = StrikeSource::Phase;  // at the first stance sample, i.e. exactly at the synthetic strikes
   const ResultValidation r = validateResult((base / "synth").string(), o);
   EXPECT_NEAR(r.mass_kg, 80.0, 1e-9);  // the GH2010 walker's total mass, read from the model
@@ -199,12 +205,8 @@ TEST(ValidationReport, ImagesWhenADisplayIsAvailable) {
 #ifdef BIOLOCO_WITH_VTK
   std::string why;
   if (!plotDisplayAvailable(&why)) GTEST_SKIP() << "image check skipped: " << why;
-  const fs::path base = fs::temp_directory_path() / "bioloco_validate_images_test";
-  fs::remove_all(base);
-  writeFixture(base / "synth", 80.0);
   ValidationOptions o;
-  o.reference_dir = kData;
-  o.cycles.transient_s = 2.0;
+  const fs::path base = freshSyntheticResult("bioloco_validate_images_test", &o);
   std::vector<ResultValidation> rs = {validateResult((base / "synth").string(), o)};
   const ReportOutput out = writeValidationReport(rs, o, (base / "report").string());
   EXPECT_TRUE(out.warnings.empty());
