@@ -2,7 +2,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "bioloco/metrics/MetabolicEnergyModel.h"
+#include "bioloco/muscle/MetabolicEnergyModel.h"
 #include "bioloco/muscle/MuscleCurves.h"
 
 int main() {

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "bioloco/io/InputError.h"
-#include "bioloco/model/MassCenter.h"
+#include "bioloco/core/MassCenter.h"
 #include "bioloco/model/ModelDescription.h"
 #include "bioloco/model/MusculoskeletalModel.h"
 

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "LegRig.h"
+#include "bioloco/core/Units.h"
 #include "bioloco/muscle/MusculotendonBench.h"
 #include "bioloco/muscle/MusculotendonEquilibrium.h"
 #include "bioloco/muscle/MusculotendonExperiments.h"
@@ -13,8 +14,6 @@ const MuscleSet& gh2010() {
   static const MuscleSet set = loadMuscleSet(test::modelPath("models/muscles/gh2010.yaml"));
   return set;
 }
-
-const double kDeg = SimTK::Pi / 180;
 
 TEST(JointAttachment, MomentArmIsMaximalAtPhiMax) {
   for (const auto& m : gh2010().muscles)
@@ -33,7 +32,7 @@ TEST(JointAttachment, MomentArmIsMaximalAtPhiMax) {
 TEST(JointAttachment, LengthDerivativeMatchesFiniteDifference) {
   for (const auto& m : gh2010().muscles)
     for (const auto& j : m.joints)
-      for (double phi = 60 * kDeg; phi < 200 * kDeg; phi += 10 * kDeg) {
+      for (double phi = 60 * kRadPerDeg; phi < 200 * kRadPerDeg; phi += 10 * kRadPerDeg) {
         const double h = 1e-6;
         const double fd = (j.lengthChange(phi + h) - j.lengthChange(phi - h)) / (2 * h);
         EXPECT_NEAR(j.lengthDerivative(phi), fd, 1e-8) << m.name << " " << j.joint;

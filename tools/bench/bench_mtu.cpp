@@ -8,7 +8,7 @@
 #include <cstdlib>
 #include <memory>
 
-#include "bioloco/metrics/MetabolicEnergyModel.h"
+#include "bioloco/muscle/MetabolicEnergyModel.h"
 #include "bioloco/muscle/MuscleSet.h"
 #include "bioloco/muscle/Musculotendon.h"
 #include "bioloco/muscle/MusculotendonEquilibrium.h"

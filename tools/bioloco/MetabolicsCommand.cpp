@@ -4,7 +4,7 @@
 
 #include "CommandLine.h"
 #include "bioloco/io/CsvTable.h"
-#include "bioloco/metrics/MetabolicEnergyModel.h"
+#include "bioloco/muscle/MetabolicEnergyModel.h"
 
 namespace bioloco::cli {
 

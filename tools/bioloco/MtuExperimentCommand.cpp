@@ -9,7 +9,7 @@
 #include "CommandLine.h"
 #include "bioloco/io/AtomicFile.h"
 #include "bioloco/io/CsvTable.h"
-#include "bioloco/metrics/MetabolicEnergyModel.h"
+#include "bioloco/muscle/MetabolicEnergyModel.h"
 #include "bioloco/muscle/MuscleSet.h"
 #include "bioloco/muscle/MusculotendonExperiments.h"
 

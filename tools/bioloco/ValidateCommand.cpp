@@ -3,7 +3,7 @@
 
 #include "CommandLine.h"
 #include "bioloco/io/AtomicFile.h"
-#include "bioloco/metrics/ValidationReport.h"
+#include "bioloco/analysis/ValidationReport.h"
 
 #include <fstream>
 #include <sstream>

@@ -1,5 +1,5 @@
 #include "bioloco/contact/GroundContactForce.h"
-#include "bioloco/model/StateValue.h"
+#include "bioloco/core/StateValue.h"
 
 #include <stdexcept>
 

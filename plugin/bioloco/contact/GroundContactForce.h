@@ -26,7 +26,7 @@
 
 #include <Simbody.h>
 
-#include "bioloco/model/CustomForceHandle.h"
+#include "bioloco/core/CustomForceHandle.h"
 
 namespace bioloco {
 

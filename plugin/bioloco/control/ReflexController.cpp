@@ -1,11 +1,11 @@
 #include "bioloco/control/ReflexController.h"
-#include "bioloco/model/StateValue.h"
+#include "bioloco/core/StateValue.h"
 
 #include <algorithm>
 #include <cmath>
 
 #include "bioloco/control/DelayLine.h"
-#include "bioloco/model/MassCenter.h"
+#include "bioloco/core/MassCenter.h"
 
 namespace bioloco {
 

@@ -19,11 +19,11 @@
 
 #include <Simbody.h>
 
-#include "bioloco/model/CustomForceHandle.h"
+#include "bioloco/core/CustomForceHandle.h"
 
 #include "bioloco/control/GaitPhase.h"
 #include "bioloco/control/ReflexControllerParameters.h"
-#include "bioloco/model/JointCoordinate.h"
+#include "bioloco/core/JointCoordinate.h"
 #include "bioloco/muscle/ExcitationSource.h"
 #include "bioloco/muscle/MusculotendonForce.h"
 

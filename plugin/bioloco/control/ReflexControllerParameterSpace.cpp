@@ -1,3 +1,4 @@
+#include "bioloco/core/Units.h"
 #include "bioloco/control/ReflexControllerParameterSpace.h"
 #include "bioloco/io/EditDistance.h"
 
@@ -9,12 +10,11 @@
 #include <limits>
 #include <sstream>
 
+#include "bioloco/core/NumberFormat.h"
 #include "bioloco/io/InputError.h"
 
 namespace bioloco {
 namespace {
-
-constexpr double kDeg = 3.14159265358979323846 / 180.0;  // the loader's constant, so degrees round-trip
 constexpr double kInf = std::numeric_limits<double>::infinity();
 const char* kMuscles[kNumMuscleTypes] = {"GLU", "HFL", "HAM", "RF", "VAS", "GAS", "SOL", "TA"};
 // Swing-initiation offsets the controller uses (and the shipped file lists).
@@ -57,7 +57,7 @@ const std::vector<Entry>& table() {
                    kInf});
       if (target)
         e.push_back({prefix + "target_deg",
-                     [member](ControllerSetup& s) -> double& { return (s.parameters.*member).target_rad; }, kDeg,
+                     [member](ControllerSetup& s) -> double& { return (s.parameters.*member).target_rad; }, kRadPerDeg,
                      -180.0, 180.0});
     };
     const std::vector<const char*> all(std::begin(kMuscles), std::end(kMuscles));
@@ -74,7 +74,7 @@ const std::vector<Entry>& table() {
     add("stance.G_GAS", &P::G_GAS, 0, 100);
     add("stance.G_VAS", &P::G_VAS, 0, 100);
     add("stance.k_theta", &P::k_theta, 0, 100);
-    add("stance.theta_k_off_deg", &P::theta_k_off_rad, -30, 120, kDeg);
+    add("stance.theta_k_off_deg", &P::theta_k_off_rad, -30, 120, kRadPerDeg);
     addPd("stance.trunk_pd.HAM.", &P::trunk_HAM, true);
     addPd("stance.trunk_pd.GLU.", &P::trunk_GLU, true);
     addPd("stance.trunk_pd.HFL.", &P::trunk_HFL, true);
@@ -93,7 +93,7 @@ const std::vector<Entry>& table() {
     addPd("swing.sp_pd.VAS.", &P::sp_VAS, true);
     addPd("swing.sp_pd.GLU.", &P::sp_GLU, false);
     addPd("swing.sp_pd.HFL.", &P::sp_HFL, false);
-    add("swing.theta_h0_deg", &P::theta_h0_rad, -90, 120, kDeg);
+    add("swing.theta_h0_deg", &P::theta_h0_rad, -90, 120, kRadPerDeg);
     add("swing.d_SP", &P::d_SP, -10, 10);
     add("balance.c_d_rad_per_m", &P::c_d, -20, 20);
     add("balance.c_v_rad_s_per_m", &P::c_v, -20, 20);
@@ -189,29 +189,20 @@ void ReflexControllerParameterSpace::set(ControllerSetup& setup, const std::stri
   unknown(setup, name);
 }
 
-std::string formatDoubleExact(double x) {
-  char buf[64];
-  for (int prec = 15; prec <= 17; ++prec) {
-    std::snprintf(buf, sizeof buf, "%.*g", prec, x);
-    if (std::strtod(buf, nullptr) == x) break;
-  }
-  return buf;
-}
-
 namespace {
 
-// Degrees whose product with kDeg is exactly `rad` (the loader computes deg·kDeg), shortest text first.
+// Degrees whose product with kRadPerDeg is exactly `rad` (the loader computes deg·kRadPerDeg), shortest text first.
 std::string formatDegrees(double rad) {
-  const double q = rad / kDeg;
+  const double q = rad / kRadPerDeg;
   double c = q;
   for (int k = 0; k < 8; ++k, c = std::nextafter(c, kInf)) {
     const std::string t = formatDoubleExact(c);
-    if (std::strtod(t.c_str(), nullptr) * kDeg == rad) return t;
+    if (std::strtod(t.c_str(), nullptr) * kRadPerDeg == rad) return t;
   }
   c = q;
   for (int k = 0; k < 8; ++k, c = std::nextafter(c, -kInf)) {
     const std::string t = formatDoubleExact(c);
-    if (std::strtod(t.c_str(), nullptr) * kDeg == rad) return t;
+    if (std::strtod(t.c_str(), nullptr) * kRadPerDeg == rad) return t;
   }
   return formatDoubleExact(q);
 }

@@ -20,7 +20,8 @@
 #include <vector>
 
 #include "bioloco/control/ReflexControllerParameters.h"
-#include "bioloco/simulation/GaitSimulation.h"
+#include "bioloco/core/NumberFormat.h"
+#include "bioloco/control/GaitInitialState.h"
 
 namespace bioloco {
 
@@ -67,8 +68,5 @@ struct ProvenanceEntry {
  *  per line), with a `provenance:` block when `provenance` is non-empty. */
 std::string writeControllerYaml(const ControllerSetup& setup, const std::vector<ProvenanceEntry>& provenance = {},
                                 const std::string& comment = "");
-
-/** Shortest decimal text of `x` that parses back to x exactly ("%.15g" … "%.17g"). */
-std::string formatDoubleExact(double x);
 
 }  // namespace bioloco

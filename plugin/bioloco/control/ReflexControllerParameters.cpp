@@ -1,3 +1,4 @@
+#include "bioloco/core/Units.h"
 #include "bioloco/control/ReflexControllerParameters.h"
 
 #include <cmath>
@@ -6,8 +7,6 @@
 
 namespace bioloco {
 namespace {
-
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
 const char* kNames[kNumMuscleTypes] = {"GLU", "HFL", "HAM", "RF", "VAS", "GAS", "SOL", "TA"};
 
 std::array<double, kNumMuscleTypes> perMuscle(const YamlNode& n, const std::vector<std::string>& required,
@@ -25,7 +24,7 @@ PdLaw pd(const YamlNode& n, bool withTarget) {
   PdLaw l;
   l.K_per_rad = n.getDouble("K_per_rad", Range::nonNegative());
   l.D_s_per_rad = n.getDouble("D_s_per_rad", Range::nonNegative());
-  if (withTarget) l.target_rad = n.getDouble("target_deg", Range::closed(-180, 180)) * kDeg;
+  if (withTarget) l.target_rad = n.getDouble("target_deg", Range::closed(-180, 180)) * kRadPerDeg;
   return l;
 }
 
@@ -56,7 +55,7 @@ ReflexControllerParameters parse(const YamlNode& root) {
   p.G_GAS = st.getDouble("G_GAS", gain);
   p.G_VAS = st.getDouble("G_VAS", gain);
   p.k_theta = st.getDouble("k_theta", gain);
-  p.theta_k_off_rad = st.getDouble("theta_k_off_deg", Range::closed(-30, 120)) * kDeg;
+  p.theta_k_off_rad = st.getDouble("theta_k_off_deg", Range::closed(-30, 120)) * kRadPerDeg;
   const YamlNode tp = st["trunk_pd"];
   tp.expectKeys({"HAM", "GLU", "HFL"});
   p.trunk_HAM = pd(tp["HAM"], true);
@@ -83,7 +82,7 @@ ReflexControllerParameters parse(const YamlNode& root) {
   p.sp_VAS = pd(sp["VAS"], true);
   p.sp_GLU = pd(sp["GLU"], false);
   p.sp_HFL = pd(sp["HFL"], false);
-  p.theta_h0_rad = sw.getDouble("theta_h0_deg", Range::closed(-90, 120)) * kDeg;
+  p.theta_h0_rad = sw.getDouble("theta_h0_deg", Range::closed(-90, 120)) * kRadPerDeg;
   p.d_SP = sw.getDouble("d_SP", Range::closed(-10, 10));
 
   const YamlNode b = root["balance"];

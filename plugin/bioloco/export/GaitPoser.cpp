@@ -1,3 +1,4 @@
+#include "bioloco/core/Units.h"
 #include "bioloco/export/GaitPoser.h"
 
 #include <algorithm>
@@ -9,7 +10,6 @@
 namespace bioloco {
 
 namespace {
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
 long optionalColumn(const CsvTable& t, const std::string& name) {
   const auto& c = t.columns();
   const auto it = std::find(c.begin(), c.end(), name);
@@ -27,7 +27,7 @@ GaitPoser::GaitPoser(const GaitResult& result, PoserOptions options) : result_(r
     const std::string col = n + (rot ? "_deg" : "_m");
     const long c = optionalColumn(t, col);
     if (c < 0) throw InputError(result.dir + "/timeseries.csv: no column '" + col + "' for model coordinate '" + n + "'");
-    coords_.push_back({n, std::size_t(c), rot ? kDeg : 1.0});
+    coords_.push_back({n, std::size_t(c), rot ? kRadPerDeg : 1.0});
   }
   const auto& d = result.model;
   leg_bodies_.resize(d.legs.size());

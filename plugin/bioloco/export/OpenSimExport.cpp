@@ -1,3 +1,4 @@
+#include "bioloco/core/Units.h"
 #include "bioloco/export/OpenSimExport.h"
 
 #include <cstdio>
@@ -9,7 +10,6 @@
 namespace bioloco {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 }
 
 std::string OpenSimTable::toString() const {

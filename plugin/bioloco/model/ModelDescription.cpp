@@ -1,3 +1,4 @@
+#include "bioloco/core/Units.h"
 #include "bioloco/model/ModelDescription.h"
 
 #include <filesystem>
@@ -8,8 +9,6 @@
 
 namespace bioloco {
 namespace {
-
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 
 const std::vector<std::string> kMobilizerNames = {"pin", "slider", "universal", "gimbal",
                                                   "ball", "free", "planar", "weld"};
@@ -25,7 +24,7 @@ FrameDescription parseFrame(const YamlNode& n) {
   if (n.has("position_m")) f.position_m = vec3(n["position_m"]);
   if (n.has("rotation_xyz_deg")) {
     const auto r = vec3(n["rotation_xyz_deg"], Range::closed(-360, 360));
-    for (int i = 0; i < 3; ++i) f.rotation_xyz_rad[i] = r[i] * kDegToRad;
+    for (int i = 0; i < 3; ++i) f.rotation_xyz_rad[i] = r[i] * kRadPerDeg;
   }
   return f;
 }
@@ -67,7 +66,7 @@ CoordinateDescription parseCoordinate(const YamlNode& n) {
   c.rotational = n.getChoice("type", {"rotational", "translational"}) == "rotational";
   if (c.rotational) {
     if (n.has("offset_m")) throw n["offset_m"].error("a rotational coordinate takes offset_deg");
-    c.offset = n.getDouble("offset_deg", 0.0, Range::closed(-360, 360)) * kDegToRad;
+    c.offset = n.getDouble("offset_deg", 0.0, Range::closed(-360, 360)) * kRadPerDeg;
   } else {
     if (n.has("offset_deg")) throw n["offset_deg"].error("a translational coordinate takes offset_m");
     c.offset = n.getDouble("offset_m", 0.0, Range::any());
@@ -247,8 +246,8 @@ ModelDescription parse(const YamlNode& root, const std::string& base_dir) {
   if (root.has("soft_limits")) {
     const YamlNode sl = root["soft_limits"];
     sl.expectKeys({"stiffness_Nm_per_deg", "max_velocity_deg_per_s", "limits"});
-    const double k = sl.getDouble("stiffness_Nm_per_deg", Range::positive()) / kDegToRad;
-    const double w = sl.getDouble("max_velocity_deg_per_s", Range::positive()) * kDegToRad;
+    const double k = sl.getDouble("stiffness_Nm_per_deg", Range::positive()) / kRadPerDeg;
+    const double w = sl.getDouble("max_velocity_deg_per_s", Range::positive()) * kRadPerDeg;
     const YamlNode ls = sequence(sl, "limits");
     for (std::size_t i = 0; i < ls.size(); ++i) {
       const YamlNode l = ls[i];
@@ -258,8 +257,8 @@ ModelDescription parse(const YamlNode& root, const std::string& base_dir) {
       const CoordinateDescription* cd = d.findCoordinate(s.coordinate);
       if (!cd) throw l["coordinate"].error("unknown coordinate '" + s.coordinate + "'");
       if (!cd->rotational) throw l["coordinate"].error("soft limits need a rotational coordinate");
-      if (l.has("lower_deg")) s.lower_rad = l.getDouble("lower_deg", Range::closed(-360, 360)) * kDegToRad;
-      if (l.has("upper_deg")) s.upper_rad = l.getDouble("upper_deg", Range::closed(-360, 360)) * kDegToRad;
+      if (l.has("lower_deg")) s.lower_rad = l.getDouble("lower_deg", Range::closed(-360, 360)) * kRadPerDeg;
+      if (l.has("upper_deg")) s.upper_rad = l.getDouble("upper_deg", Range::closed(-360, 360)) * kRadPerDeg;
       if (!s.lower_rad && !s.upper_rad) throw l.error("give lower_deg, upper_deg or both");
       if (s.lower_rad && s.upper_rad && !(*s.lower_rad < *s.upper_rad)) throw l.error("lower_deg must be < upper_deg");
       s.stiffness_Nm_per_rad = k;
@@ -276,7 +275,7 @@ ModelDescription parse(const YamlNode& root, const std::string& base_dir) {
       const YamlNode v = p[name];
       const CoordinateDescription* cd = d.findCoordinate(name);
       if (!cd) throw v.error("unknown coordinate '" + name + "'");
-      d.default_pose[name] = v.asDouble() * (cd->rotational ? kDegToRad : 1.0);
+      d.default_pose[name] = v.asDouble() * (cd->rotational ? kRadPerDeg : 1.0);
     }
   }
   return d;

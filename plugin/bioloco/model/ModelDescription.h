@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "bioloco/muscle/MuscleSet.h"
-#include "bioloco/simulation/IntegratorKind.h"
+#include "bioloco/core/IntegratorKind.h"
 
 namespace bioloco {
 

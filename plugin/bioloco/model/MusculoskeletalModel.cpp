@@ -1,3 +1,4 @@
+#include "bioloco/core/Units.h"
 #include "bioloco/model/MusculoskeletalModel.h"
 
 #include <algorithm>
@@ -11,8 +12,6 @@ namespace {
 
 using SimTK::MobilizedBody;
 using SimTK::Vec3;
-
-const double kDegToRad = SimTK::Pi / 180.0;
 
 Vec3 v3(const std::array<double, 3>& a) { return Vec3(a[0], a[1], a[2]); }
 
@@ -183,7 +182,7 @@ SimTK::State MusculoskeletalModel::defaultState() const {
 
 void MusculoskeletalModel::setPose(SimTK::State& s, const std::map<std::string, double>& values) const {
   for (const auto& [name, value] : values)
-    getCoordinate(name).setAngle(matter_, s, isRotational(name) ? value * kDegToRad : value);
+    getCoordinate(name).setAngle(matter_, s, isRotational(name) ? value * kRadPerDeg : value);
   system_.realize(s, SimTK::Stage::Position);
   if (contact_) contact_->resetContactState(s);
   system_.realize(s, SimTK::Stage::Position);

@@ -17,9 +17,9 @@
 #include <Simbody.h>
 
 #include "bioloco/contact/GroundContactForce.h"
-#include "bioloco/metrics/MetabolicEnergyModel.h"
-#include "bioloco/model/JointCoordinate.h"
-#include "bioloco/model/MassCenter.h"
+#include "bioloco/muscle/MetabolicEnergyModel.h"
+#include "bioloco/core/JointCoordinate.h"
+#include "bioloco/core/MassCenter.h"
 #include "bioloco/model/ModelDescription.h"
 #include "bioloco/model/SoftJointLimitForce.h"
 #include "bioloco/muscle/ExcitationSource.h"
@@ -105,7 +105,7 @@ class MusculoskeletalModel {
   std::vector<MusculotendonForce> muscles_;
   std::vector<SoftJointLimitForce> limits_;
   std::unique_ptr<GroundContactForce> contact_;
-  MassCenter massCenter_;  // whole-body COM, the same computation as the reflex controller's (model/MassCenter.h)
+  MassCenter massCenter_;  // whole-body COM, the same computation as the reflex controller's (core/MassCenter.h)
 };
 
 }  // namespace bioloco

@@ -13,9 +13,9 @@
 
 #include <Simbody.h>
 
-#include "bioloco/model/CustomForceHandle.h"
+#include "bioloco/core/CustomForceHandle.h"
 
-#include "bioloco/model/JointCoordinate.h"
+#include "bioloco/core/JointCoordinate.h"
 
 namespace bioloco {
 

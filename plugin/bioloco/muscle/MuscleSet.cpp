@@ -1,3 +1,4 @@
+#include "bioloco/core/Units.h"
 #include "bioloco/muscle/MuscleSet.h"
 
 #include <cmath>
@@ -8,8 +9,6 @@
 namespace bioloco {
 namespace {
 
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
-
 JointAttachment parseJoint(const YamlNode& n) {
   n.expectKeys({"joint", "action", "moment_arm_m", "phi_ref_deg", "rho"}, {"phi_max_deg"});
   JointAttachment j;
@@ -18,10 +17,10 @@ JointAttachment parseJoint(const YamlNode& n) {
       n.getChoice("action", {"extension", "plantarflexion", "flexion", "dorsiflexion"});
   j.action_sign = (action == "extension" || action == "plantarflexion") ? +1 : -1;
   j.moment_arm_m = n.getDouble("moment_arm_m", Range::positive());
-  j.phi_ref_rad = n.getDouble("phi_ref_deg", Range::closed(0, 360)) * kDegToRad;
+  j.phi_ref_rad = n.getDouble("phi_ref_deg", Range::closed(0, 360)) * kRadPerDeg;
   j.rho = n.getDouble("rho", Range::positive());
   j.variable_arm = n.has("phi_max_deg");
-  if (j.variable_arm) j.phi_max_rad = n.getDouble("phi_max_deg", Range::closed(0, 360)) * kDegToRad;
+  if (j.variable_arm) j.phi_max_rad = n.getDouble("phi_max_deg", Range::closed(0, 360)) * kRadPerDeg;
   return j;
 }
 

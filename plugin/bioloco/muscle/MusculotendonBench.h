@@ -8,7 +8,7 @@
 
 #include <Simbody.h>
 
-#include "bioloco/metrics/MetabolicEnergyModel.h"
+#include "bioloco/muscle/MetabolicEnergyModel.h"
 #include "bioloco/muscle/ExcitationSource.h"
 #include "bioloco/muscle/MusculotendonForce.h"
 

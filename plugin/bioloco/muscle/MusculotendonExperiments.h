@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "bioloco/metrics/MetabolicEnergyModel.h"
+#include "bioloco/muscle/MetabolicEnergyModel.h"
 #include "bioloco/muscle/MuscleCurves.h"
 #include "bioloco/muscle/MusculotendonParameters.h"
 

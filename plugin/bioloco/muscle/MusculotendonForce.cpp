@@ -1,5 +1,5 @@
 #include "bioloco/muscle/MusculotendonForce.h"
-#include "bioloco/model/StateValue.h"
+#include "bioloco/core/StateValue.h"
 
 #include <algorithm>
 

@@ -17,10 +17,10 @@
 
 #include <Simbody.h>
 
-#include "bioloco/model/CustomForceHandle.h"
+#include "bioloco/core/CustomForceHandle.h"
 
-#include "bioloco/metrics/MetabolicEnergyModel.h"
-#include "bioloco/model/JointCoordinate.h"
+#include "bioloco/muscle/MetabolicEnergyModel.h"
+#include "bioloco/core/JointCoordinate.h"
 #include "bioloco/muscle/ExcitationSource.h"
 #include "bioloco/muscle/Musculotendon.h"
 

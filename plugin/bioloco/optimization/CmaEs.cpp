@@ -1,3 +1,5 @@
+#include "bioloco/core/Units.h"
+#include "bioloco/core/NumberFormat.h"
 #include "bioloco/optimization/CmaEs.h"
 
 #include <algorithm>
@@ -11,8 +13,6 @@
 
 namespace bioloco {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 constexpr const char* kStateHeader = "bioloco_cmaes_state";
 constexpr int kStateVersion = 1;
 
@@ -62,11 +62,7 @@ double reflectTransform(double y, double lb, double ub) {
   return std::min(std::max(y, lb), ub);
 }
 
-std::string formatDouble(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
+std::string formatDouble(double v) { return formatDoubleExact(v); }
 
 double parseDouble(const std::string& s) {
   char* end = nullptr;

@@ -199,7 +199,7 @@ class CmaEs {
    *  and must have the bounds of the original run (λ and μ come from the state). */
   CmaEsState getState() const;
   static CmaEs fromState(const CmaEsOptions& options, const CmaEsState& state);
-  /** The state as line-based text ("key values...", doubles as %.17g, so it round-trips exactly), and back. */
+  /** The state as line-based text ("key values...", doubles as their shortest exact text, so it round-trips exactly), and back. */
   std::string serialize() const;
   static CmaEs deserialize(const CmaEsOptions& options, const std::string& text);
 

@@ -1,4 +1,5 @@
 #include "bioloco/optimization/ControllerOptimizer.h"
+#include "bioloco/core/NumberFormat.h"
 
 #include <algorithm>
 #include <atomic>
@@ -29,11 +30,7 @@ std::string resolve(const std::string& base_dir, const std::string& p) {
   return path.lexically_normal().string();
 }
 
-std::string g17(double x) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", x);
-  return buf;
-}
+std::string g17(double x) { return formatDoubleExact(x); }
 
 std::string fmt(const char* format, double x) {
   char buf[64];

@@ -1,3 +1,4 @@
+#include "bioloco/core/Units.h"
 #include "bioloco/simulation/GaitSimulation.h"
 
 #include <chrono>
@@ -11,7 +12,6 @@ namespace bioloco {
 using SimTK::State;
 
 namespace {
-const double kDeg = SimTK::Pi / 180;
 
 std::unique_ptr<SimTK::Integrator> makeIntegrator(const SimulationOptions& o, const SimTK::System& sys,
                                                   double maxStep) {
@@ -52,17 +52,6 @@ void applyIntegratorHint(const ModelDescription& model, SimulationOptions* o) {
   if (model.integrator_hint->fixed_step_s) o->fixed_step_s = *model.integrator_hint->fixed_step_s;
 }
 
-GaitInitialState loadGaitInitialState(const std::string& path) {
-  const YamlNode root = YamlNode::loadFile(path);
-  GaitInitialState init;
-  if (!root.has("initial_state")) return init;
-  const YamlNode n = root["initial_state"];
-  n.expectKeys({"pelvis_vx_mps", "joints_deg"});
-  init.pelvis_vx_mps = n.getDouble("pelvis_vx_mps", Range::closed(-10, 10));
-  const YamlNode j = n["joints_deg"];
-  for (const auto& k : j.keys()) init.joints_deg[k] = j.getDouble(k, Range::closed(-360, 360));
-  return init;
-}
 
 GaitSimulation::GaitSimulation(const std::string& modelPath, const std::string& controllerPath)
     : initial_(loadGaitInitialState(controllerPath)) {
@@ -210,12 +199,12 @@ std::vector<double> GaitSimulation::sampleRow(const State& s) const {
   const auto& matter = model_->getMatter();
   std::vector<double> r;
   const SimTK::Vec3 com = model_->getCenterOfMass(s), v = model_->getCenterOfMassVelocity(s);
-  r.insert(r.end(), {s.getTime(), com[0], com[1], v[0], controller_->getTrunkLean(s) / kDeg});
+  r.insert(r.end(), {s.getTime(), com[0], com[1], v[0], controller_->getTrunkLean(s) / kRadPerDeg});
   for (const auto& n : model_->getCoordinateNames()) {
     const bool rot = model_->isRotational(n);
     const auto& c = model_->getCoordinate(n);
-    r.push_back(c.angle(matter, s) / (rot ? kDeg : 1.0));
-    r.push_back(c.angularVelocity(matter, s) / (rot ? kDeg : 1.0));
+    r.push_back(c.angle(matter, s) / (rot ? kRadPerDeg : 1.0));
+    r.push_back(c.angularVelocity(matter, s) / (rot ? kRadPerDeg : 1.0));
   }
   const auto& desc = model_->getDescription();
   for (int leg = 0; leg < 2; ++leg) {
@@ -223,7 +212,7 @@ std::vector<double> GaitSimulation::sampleRow(const State& s) const {
     const double hip = model_->getCoordinate(L.joints.at("hip")).angle(matter, s);
     const double knee = model_->getCoordinate(L.joints.at("knee")).angle(matter, s);
     const double ankle = model_->getCoordinate(L.joints.at("ankle")).angle(matter, s);
-    r.insert(r.end(), {180 - hip / kDeg, 180 - knee / kDeg, 90 - ankle / kDeg});
+    r.insert(r.end(), {180 - hip / kRadPerDeg, 180 - knee / kRadPerDeg, 90 - ankle / kRadPerDeg});
     for (const char* j : {"hip", "knee", "ankle"}) {
       const std::string coord = L.joints.at(j);
       const double muscle = muscleTorque(s, L, j);

@@ -10,20 +10,14 @@
 #include <string>
 #include <vector>
 
+#include "bioloco/control/GaitInitialState.h"
 #include "bioloco/control/ReflexController.h"
 #include "bioloco/io/CsvTable.h"
 #include "bioloco/model/MusculoskeletalModel.h"
-#include "bioloco/simulation/IntegratorKind.h"
+#include "bioloco/core/IntegratorKind.h"
 
 namespace bioloco {
 
-/** Initial state of a walker (the `initial_state` block of a controller file). */
-struct GaitInitialState {
-  double pelvis_vx_mps = 0;                 ///< forward velocity of every body (m/s)
-  std::map<std::string, double> joints_deg; ///< inner angles of named coordinates (deg)
-};
-/** Reads the `initial_state` block of a controller file; unknown coordinates are checked against the model. */
-GaitInitialState loadGaitInitialState(const std::string& controller_path);
 
 
 /** Options (Ceres style); defaults chosen from docs/benchmarks.md. */

@@ -5,7 +5,7 @@
 
 #include "bioloco/io/CsvTable.h"
 #include "bioloco/io/InputError.h"
-#include "bioloco/metrics/GaitCycles.h"
+#include "bioloco/analysis/GaitCycles.h"
 
 namespace bioloco {
 namespace {

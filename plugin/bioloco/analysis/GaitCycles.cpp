@@ -1,4 +1,4 @@
-#include "bioloco/metrics/GaitCycles.h"
+#include "bioloco/analysis/GaitCycles.h"
 
 #include <algorithm>
 #include <cmath>

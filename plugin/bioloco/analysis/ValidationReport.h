@@ -19,9 +19,9 @@
 #include <utility>
 #include <vector>
 
-#include "bioloco/metrics/GaitCycles.h"
-#include "bioloco/metrics/HumanReference.h"
-#include "bioloco/metrics/StandardScore.h"
+#include "bioloco/analysis/GaitCycles.h"
+#include "bioloco/analysis/HumanReference.h"
+#include "bioloco/analysis/StandardScore.h"
 
 namespace bioloco {
 

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "bioloco/metrics/MetabolicEnergyModel.h"
+#include "bioloco/muscle/MetabolicEnergyModel.h"
 
 namespace bioloco {
 namespace {

@@ -1,4 +1,4 @@
-#include "bioloco/metrics/HumanReference.h"
+#include "bioloco/analysis/HumanReference.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 
 #include "bioloco/io/CsvTable.h"
 #include "bioloco/io/InputError.h"
-#include "bioloco/metrics/GaitCycles.h"
+#include "bioloco/analysis/GaitCycles.h"
 
 namespace bioloco {
 

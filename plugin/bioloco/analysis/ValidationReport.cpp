@@ -1,4 +1,5 @@
-#include "bioloco/metrics/ValidationReport.h"
+#include "bioloco/analysis/ValidationReport.h"
+#include "bioloco/core/NumberFormat.h"
 
 #include <cmath>
 #include <cstdio>
@@ -30,7 +31,7 @@ std::string fmt(double x, const char* f = "%.2f") {
   std::snprintf(b, sizeof b, f, x);
   return b;
 }
-std::string full(double x) { return fmt(x, "%.17g"); }
+std::string full(double x) { return formatDoubleExact(x); }
 
 std::string readFile(const std::string& p) {
   std::ifstream in(p, std::ios::binary);

@@ -1,11 +1,11 @@
-#include "bioloco/metrics/MetabolicEnergyModel.h"
+#include "bioloco/core/Units.h"
+#include "bioloco/muscle/MetabolicEnergyModel.h"
 
 #include <algorithm>
 #include <cmath>
 
 namespace bioloco {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 }
 
 MetabolicEnergyModelOptions MetabolicEnergyModelOptions::opensimBhargava2004() {

@@ -1,4 +1,4 @@
-#include "bioloco/metrics/StandardScore.h"
+#include "bioloco/analysis/StandardScore.h"
 
 #include <algorithm>
 #include <cmath>

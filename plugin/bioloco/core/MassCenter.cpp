@@ -1,4 +1,4 @@
-#include "bioloco/model/MassCenter.h"
+#include "bioloco/core/MassCenter.h"
 
 namespace bioloco {
 

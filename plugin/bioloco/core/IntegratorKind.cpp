@@ -1,4 +1,4 @@
-#include "bioloco/simulation/IntegratorKind.h"
+#include "bioloco/core/IntegratorKind.h"
 
 namespace bioloco {
 

@@ -10,9 +10,9 @@
 
 #include "bioloco/io/CsvTable.h"
 #include "bioloco/io/InputError.h"
-#include "bioloco/metrics/HumanReference.h"
-#include "bioloco/metrics/StandardScore.h"
-#include "bioloco/metrics/ValidationReport.h"
+#include "bioloco/analysis/HumanReference.h"
+#include "bioloco/analysis/StandardScore.h"
+#include "bioloco/analysis/ValidationReport.h"
 #ifdef BIOLOCO_WITH_VTK
 #include "bioloco/render/GaitCyclePlot.h"
 #endif

@@ -22,7 +22,7 @@
 #include <array>
 #include <vector>
 
-#include "bioloco/metrics/HumanReference.h"
+#include "bioloco/analysis/HumanReference.h"
 
 namespace bioloco {
 
