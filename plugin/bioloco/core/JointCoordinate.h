@@ -1,9 +1,10 @@
 #pragma once
 /** @file
  * A named scalar joint coordinate of a Simbody mobilizer, with the affine map from the mobilizer's q to the
- * GH2010 inner angle φ that muscle geometry and soft limits use: φ = offset + sign·q (rad). The mobilizer's q
- * must have qdot = u (Pin, Slider, Universal, Gimbal; not Ball or Free), so the matching generalized speed and
- * mobility force share the index. Source for the inner-angle convention: geyer_herr_2010.md §1.2.
+ * GH2010 inner angle φ that muscle geometry and soft limits use: φ = offset + sign·q (rad). The q must have
+ * qdot = u for one generalized speed u: every q of Pin, Slider, Universal, Gimbal and Planar mobilizers (u has
+ * the q's index), and the three translations q4..q6 of a Free mobilizer (u3..u5; its q0..q3 are a quaternion);
+ * no q of a Ball. Source for the inner-angle convention: Geyer & Herr 2010, IEEE TNSRE 18(3), Fig. 1.
  */
 #include <string>
 
@@ -14,14 +15,17 @@ namespace bioloco {
 class JointCoordinate {
  public:
   JointCoordinate() = default;
-  /** `which` selects the q (and u) of the mobilizer; φ = offset_rad + sign·q. */
-  JointCoordinate(std::string name, const SimTK::MobilizedBody& mobod, int which, double offset_rad, double sign)
-      : name_(std::move(name)), mobod_(mobod.getMobilizedBodyIndex()), which_(which), offset_(offset_rad),
-        sign_(sign) {}
+  /** `which` selects the q of the mobilizer and `which_u` its generalized speed (default: the same index);
+   *  φ = offset_rad + sign·q. */
+  JointCoordinate(std::string name, const SimTK::MobilizedBody& mobod, int which, double offset_rad, double sign,
+                  int which_u = -1)
+      : name_(std::move(name)), mobod_(mobod.getMobilizedBodyIndex()), which_(which),
+        whichU_(which_u < 0 ? which : which_u), offset_(offset_rad), sign_(sign) {}
 
   const std::string& name() const { return name_; }
   SimTK::MobilizedBodyIndex mobilizedBodyIndex() const { return mobod_; }
   int which() const { return which_; }
+  int whichU() const { return whichU_; }
   double offset() const { return offset_; }
   double sign() const { return sign_; }
 
@@ -40,7 +44,7 @@ class JointCoordinate {
     matter.getMobilizedBody(mobod_).setOneQ(s, which_, (phi_rad - offset_) / sign_);
   }
   void setAngularVelocity(const SimTK::SimbodyMatterSubsystem& matter, SimTK::State& s, double dphi) const {
-    matter.getMobilizedBody(mobod_).setOneU(s, which_, dphi / sign_);
+    matter.getMobilizedBody(mobod_).setOneU(s, whichU_, dphi / sign_);
   }
   /** Adds a torque τ_φ (N·m, acting to increase φ) as the generalized force sign·τ_φ on the mobilizer. */
   void applyTorque(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s, double torque,
@@ -53,17 +57,18 @@ class JointCoordinate {
   std::string name_;
   SimTK::MobilizedBodyIndex mobod_;
   int which_ = 0;
+  int whichU_ = 0;
   double offset_ = 0.0;
   double sign_ = 1.0;
   // Global q and u indices of this coordinate, resolved on first use. They are fixed by the System's
-  // topology and Model stage (Pin, Slider, Planar, Universal, Gimbal mobilizers never renumber), and looking
+  // topology and Model stage (no mobilizer here renumbers its q or u), and looking
   // them up through the MobilizedBody handle costs a dynamic_cast per call in Simbody 3.7 (callgrind).
   int qIndex(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s) const {
     if (q_ < 0) q_ = matter.getMobilizedBody(mobod_).getFirstQIndex(s) + which_;
     return q_;
   }
   int uIndex(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s) const {
-    if (u_ < 0) u_ = matter.getMobilizedBody(mobod_).getFirstUIndex(s) + which_;
+    if (u_ < 0) u_ = matter.getMobilizedBody(mobod_).getFirstUIndex(s) + whichU_;
     return u_;
   }
   mutable int q_ = -1, u_ = -1;

@@ -161,13 +161,19 @@ ModelDescription parse(const YamlNode& root, const std::string& base_dir) {
       CoordinateDescription cd = parseCoordinate(c);
       const BodyDescription* b = d.findBody(cd.body);
       if (!b) throw c["body"].error("unknown body '" + cd.body + "'");
-      if (!mobilizerHasScalarCoordinates(b->mobilizer))
-        throw c["body"].error(std::string("body '") + cd.body + "' has a " + mobilizerTypeName(b->mobilizer) +
-                              " mobilizer, whose q cannot carry a coordinate (needs qdot = u)");
       if (cd.q_index >= mobilizerNumQ(b->mobilizer))
         throw c["q"].error("q " + std::to_string(cd.q_index) + " out of range: a " +
                            mobilizerTypeName(b->mobilizer) + " mobilizer has " +
                            std::to_string(mobilizerNumQ(b->mobilizer)) + " q");
+      if (!mobilizerQIsScalarCoordinate(b->mobilizer, cd.q_index))
+        throw c["q"].error(std::string("q ") + std::to_string(cd.q_index) + " of body '" + cd.body + "' (a " +
+                           mobilizerTypeName(b->mobilizer) + " mobilizer) cannot carry a coordinate (needs qdot = u" +
+                           (b->mobilizer == MobilizerType::Free ? "; a free mobilizer's q0-q3 are a quaternion, "
+                                                                  "q4-q6 its translations)"
+                                                                : ")"));
+      if (b->mobilizer == MobilizerType::Free && cd.rotational)
+        throw c["type"].error("q " + std::to_string(cd.q_index) + " of free body '" + cd.body +
+                              "' is a translation: type must be translational");
       d.coordinates.push_back(cd);
     }
   }
@@ -297,9 +303,14 @@ int mobilizerNumQ(MobilizerType t) {
   return 0;
 }
 
-bool mobilizerHasScalarCoordinates(MobilizerType t) {
-  return t != MobilizerType::Ball && t != MobilizerType::Free && t != MobilizerType::Weld;
+bool mobilizerQIsScalarCoordinate(MobilizerType t, int q) {
+  if (q < 0 || q >= mobilizerNumQ(t)) return false;
+  if (t == MobilizerType::Ball) return false;
+  if (t == MobilizerType::Free) return q >= 4;
+  return true;
 }
+
+int mobilizerUIndexOfQ(MobilizerType t, int q) { return t == MobilizerType::Free ? q - 1 : q; }
 
 double ModelDescription::totalMass() const {
   double m = 0;

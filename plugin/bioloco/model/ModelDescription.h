@@ -28,8 +28,11 @@ enum class MobilizerType { Pin, Slider, Universal, Gimbal, Ball, Free, Planar, W
 const char* mobilizerTypeName(MobilizerType t);
 /** Number of generalized coordinates q of a mobilizer type (Ball 4, Free 7: quaternions). */
 int mobilizerNumQ(MobilizerType t);
-/** True where qdot = u, so a q can carry a JointCoordinate (not Ball, Free, Weld). */
-bool mobilizerHasScalarCoordinates(MobilizerType t);
+/** True where q number `q` has qdot = u for one u, so it can carry a JointCoordinate: every q of Pin, Slider,
+ *  Universal, Gimbal, Planar; the translations q4..q6 of Free (its q0..q3 are a quaternion); none of Ball, Weld. */
+bool mobilizerQIsScalarCoordinate(MobilizerType t, int q);
+/** The generalized speed u whose derivative relation matches q (`q`, except Free: q4..q6 → u3..u5). */
+int mobilizerUIndexOfQ(MobilizerType t, int q);
 
 struct BodyDescription {
   std::string name;

@@ -55,6 +55,18 @@ const typename Map::mapped_type& lookup(const Map& m, const std::string& key, co
 
 }  // namespace
 
+const SimTK::MobilizedBody& MusculoskeletalModel::getRootBody() const {
+  for (const BodyDescription& b : description_.bodies)
+    if (b.parent == "ground" && b.mobilizer != MobilizerType::Weld) return bodies_.at(b.name);
+  throw std::logic_error(description_.file + ": no body is joined to ground by a moving mobilizer");
+}
+
+SimTK::Vec3 MusculoskeletalModel::getUpAxis() const {
+  const SimTK::Vec3 g = v3(description_.gravity_mps2);
+  const double n = g.norm();
+  return n > 0 ? SimTK::Vec3(-g / n) : SimTK::Vec3(0, 1, 0);
+}
+
 double MusculoskeletalModel::Relay::getExcitation(const SimTK::State& s, int channel) const {
   return target ? target->getExcitation(s, channel) : 0.0;  // the MTU clamps 0 to u_min
 }
@@ -74,7 +86,8 @@ MusculoskeletalModel::MusculoskeletalModel(const ModelDescription& d, const Exci
   massCenter_ = MassCenter(matter_);
 
   for (const CoordinateDescription& c : d.coordinates)
-    coordinates_[c.name] = JointCoordinate(c.name, lookup(bodies_, c.body, "body"), c.q_index, c.offset, c.sign);
+    coordinates_[c.name] = JointCoordinate(c.name, lookup(bodies_, c.body, "body"), c.q_index, c.offset, c.sign,
+                                           mobilizerUIndexOfQ(d.findBody(c.body)->mobilizer, c.q_index));
 
   if (!d.legs.empty()) {
     metabolics_ = std::make_unique<MetabolicEnergyModel>(d.muscle_set.metabolics);

@@ -78,6 +78,14 @@ class MusculoskeletalModel {
    *  residual (dimensionless, per F_max). */
   double equilibrateMuscles(SimTK::State& state) const;
 
+  /** The root body: the first body of the file joined to Ground by a mobilizer that moves (e.g. the planar
+   *  walker's HAT, a 3D model's free pelvis); throws std::logic_error when every body is welded. */
+  const SimTK::MobilizedBody& getRootBody() const;
+  /** Unit up axis in Ground: −gravity/|gravity| (+y for the shipped models, the ground contact's normal). */
+  SimTK::Vec3 getUpAxis() const;
+  /** Unit walking direction in Ground: +x (distances, speeds and the initial forward velocity use it). */
+  SimTK::Vec3 getForwardAxis() const { return SimTK::Vec3(1, 0, 0); }
+
   /** Sum of body masses (kg). */
   double getTotalMass() const;
   /** Whole-body centre of mass in Ground (m); Stage::Position. */

@@ -1,11 +1,15 @@
-#include "bioloco/core/Units.h"
 #include "bioloco/simulation/GaitSimulation.h"
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 
+#include "bioloco/control/ReflexControllerComponent.h"
+#include "bioloco/core/Units.h"
 #include "bioloco/io/InputError.h"
-#include "bioloco/io/YamlNode.h"
+#include "bioloco/simulation/FallDetector.h"
+#include "bioloco/simulation/GaitStatistics.h"
+#include "bioloco/simulation/IntegratorFactory.h"
 
 namespace bioloco {
 
@@ -13,148 +17,141 @@ using SimTK::State;
 
 namespace {
 
-std::unique_ptr<SimTK::Integrator> makeIntegrator(const SimulationOptions& o, const SimTK::System& sys,
-                                                  double maxStep) {
-  std::unique_ptr<SimTK::Integrator> integ;
-  switch (o.integrator) {
-    case IntegratorKind::RungeKuttaMerson: integ = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(sys); break;
-    case IntegratorKind::RungeKutta3: integ = std::make_unique<SimTK::RungeKutta3Integrator>(sys); break;
-    case IntegratorKind::SemiExplicitEuler2: integ = std::make_unique<SimTK::SemiExplicitEuler2Integrator>(sys); break;
-    case IntegratorKind::CPodesBdf:
-      integ = std::make_unique<SimTK::CPodesIntegrator>(sys, SimTK::CPodes::BDF, SimTK::CPodes::Newton);
-      break;
-    case IntegratorKind::FixedRungeKutta2: integ = std::make_unique<SimTK::RungeKutta2Integrator>(sys); break;
-    case IntegratorKind::FixedSemiExplicitEuler:
-      integ = std::make_unique<SimTK::SemiExplicitEulerIntegrator>(sys, o.fixed_step_s);
-      break;
-  }
-  if (isFixedStep(o.integrator)) {
-    integ->setFixedStepSize(std::min(o.fixed_step_s, maxStep));
-  } else {
-    integ->setAccuracy(o.accuracy);
-    integ->setMaximumStepSize(maxStep);
-  }
-  integ->setAllowInterpolation(false);
-  return integ;
-}
-
 bool finite(const State& s) {
   for (int i = 0; i < s.getNY(); ++i)
     if (!std::isfinite(s.getY()[i])) return false;
   return true;
 }
-}  // namespace
 
-void applyIntegratorHint(const ModelDescription& model, SimulationOptions* o) {
-  if (!model.integrator_hint) return;
-  o->integrator = model.integrator_hint->integrator;
-  if (model.integrator_hint->accuracy) o->accuracy = *model.integrator_hint->accuracy;
-  if (model.integrator_hint->fixed_step_s) o->fixed_step_s = *model.integrator_hint->fixed_step_s;
+/** The quantities of the summary that come from the end state (copying a whole State costs as much as ~20
+ *  realizations: callgrind, docs/benchmarks.md). */
+struct EndQuantities {
+  double time_s = 0, com_forward_m = 0, metabolic_energy_J = 0, limit_torque_squared_integral = 0;
+};
+EndQuantities endQuantities(const MusculoskeletalModel& model, const State& st) {
+  EndQuantities e;
+  e.time_s = st.getTime();
+  e.com_forward_m = ~model.getCenterOfMass(st) * model.getForwardAxis();
+  for (const auto& m : model.getMuscles()) e.metabolic_energy_J += m.getMetabolicEnergy(st);
+  for (const auto& l : model.getSoftLimits()) e.limit_torque_squared_integral += l.getIntegratedSquaredTorque(st);
+  return e;
 }
 
+/** Counts touchdowns (swing → stance) of every leg and keeps the first leg's touchdown times. */
+class StepCounter {
+ public:
+  StepCounter(const GaitPhaseSource* phases, const State& s0) : phases_(phases) {
+    if (phases_)
+      for (int leg = 0; leg < phases_->numLegs(); ++leg) previous_.push_back(phases_->phase(s0, leg));
+  }
+  void update(const State& s) {
+    if (!phases_) return;
+    for (int leg = 0; leg < phases_->numLegs(); ++leg) {
+      const GaitPhase ph = phases_->phase(s, leg);
+      if (isStance(ph) && !isStance(previous_[leg])) {
+        ++steps;
+        if (leg == 0) firstLegTouchdowns.push_back(phases_->phaseStartTime(s, leg));
+      }
+      previous_[leg] = ph;
+    }
+  }
+  int steps = 0;
+  std::vector<double> firstLegTouchdowns;
 
-GaitSimulation::GaitSimulation(const std::string& modelPath, const std::string& controllerPath)
-    : initial_(loadGaitInitialState(controllerPath)) {
-  build(loadModelDescription(modelPath), loadReflexControllerParameters(controllerPath));
+ private:
+  const GaitPhaseSource* phases_;
+  std::vector<GaitPhase> previous_;
+};
+
+}  // namespace
+
+GaitSimulation::GaitSimulation(const std::string& modelPath, const std::string& controllerPath) {
+  const ControllerDescription controllers = loadControllerDescription(controllerPath);
+  initial_ = controllers.initial_state;
+  const ModelDescription model = loadModelDescription(modelPath);
   // Check the initial state's coordinate names now, with the file name in the message.
   for (const auto& [name, v] : initial_.joints_deg)
-    if (!model_->getDescription().findCoordinate(name)) {
+    if (!model.findCoordinate(name)) {
       std::string known;
-      for (const auto& c : model_->getCoordinateNames()) known += (known.empty() ? "" : ", ") + c;
+      for (const auto& c : model.coordinates) known += (known.empty() ? "" : ", ") + c.name;
       throw InputError(controllerPath + ": key 'initial_state.joints_deg." + name + "': unknown coordinate '" +
                        name + "' in model " + modelPath + "; known: " + known);
     }
+  build(model, controllers);
 }
 
 GaitSimulation::GaitSimulation(const ModelDescription& model, const ReflexControllerParameters& controller,
                                const GaitInitialState& initial)
-    : initial_(initial) {
-  build(model, controller);
+    : GaitSimulation(model, reflexControllerDescription(controller, initial)) {}
+
+GaitSimulation::GaitSimulation(const ModelDescription& model, const ControllerDescription& controllers)
+    : initial_(controllers.initial_state) {
+  build(model, controllers);
 }
 
 GaitSimulation::~GaitSimulation() = default;
 
-void GaitSimulation::build(const ModelDescription& desc, const ReflexControllerParameters& params) {
-  try {
-    wire(desc, params);
-  } catch (const std::out_of_range& e) {  // a name the controller needs is not in the model
-    throw InputError(desc.file + ": the reflex controller cannot be wired to this model: " + e.what());
-  }
+void GaitSimulation::build(const ModelDescription& desc, const ControllerDescription& controllers) {
+  model_ = std::make_unique<MusculoskeletalModel>(desc);
+  for (const LegDescription& L : desc.legs) legSuffixes_.push_back(L.suffix);
+  controllers_ = std::make_unique<ControllerComposition>(*model_, controllers);
 }
 
-void GaitSimulation::wire(const ModelDescription& desc, const ReflexControllerParameters& params) {
-  model_ = std::make_unique<MusculoskeletalModel>(desc);
-  if (desc.legs.size() != 2) throw InputError(desc.file + ": the reflex controller needs exactly 2 legs");
-  ReflexControllerWiring w;
-  for (int leg = 0; leg < 2; ++leg) {
-    const LegDescription& L = desc.legs[leg];
-    legSuffixes_.push_back(L.suffix);
-    ReflexLegWiring& lw = w.legs[leg];
-    for (int i = 0; i < kNumMuscleTypes; ++i) {
-      const std::string name = std::string(toString(static_cast<MuscleType>(i))) + L.suffix;
-      lw.mtus[i] = &model_->getMuscle(name);
-      lw.channels[i] = model_->getMuscleChannel(name);
-    }
-    for (const char* j : {"hip", "knee", "ankle"})
-      if (!L.joints.count(j)) throw InputError(desc.file + ": leg '" + L.suffix + "' has no '" + j + "' joint");
-    lw.hip = model_->getCoordinate(L.joints.at("hip"));
-    lw.knee = model_->getCoordinate(L.joints.at("knee"));
-    lw.ankle = model_->getCoordinate(L.joints.at("ankle"));
-    lw.ankle_body = lw.ankle.mobilizedBodyIndex();  // the foot's frame origin is the ankle joint centre
-    lw.ankle_station = SimTK::Vec3(0);
-    for (const auto& p : desc.contact_points)
-      if (model_->getBody(p.body).getMobilizedBodyIndex() == lw.ankle_body)
-        lw.contact_stations.emplace_back(lw.ankle_body, SimTK::Vec3(p.position_m[0], p.position_m[1], p.position_m[2]));
-    if (lw.contact_stations.empty()) throw InputError(desc.file + ": leg '" + L.suffix + "' foot has no contact points");
-  }
-  // Upper body: the trunk is the parent body of the hips; Θ runs from the hip centre to its COM.
-  const SimTK::MobilizedBody& thigh = model_->getMatter().getMobilizedBody(w.legs[0].hip.mobilizedBodyIndex());
-  const SimTK::MobilizedBody& trunk = thigh.getParentMobilizedBody();
-  w.trunk_body = w.trunk_base_body = trunk.getMobilizedBodyIndex();
-  w.trunk_com_station = trunk.getBodyMassCenterStation(model_->defaultState());
-  w.trunk_base_station = thigh.getInboardFrame(model_->defaultState()).p();
-  // Leg length: hip → knee → ankle distances in the straight pose.
-  const SimTK::MobilizedBody& shank = model_->getMatter().getMobilizedBody(w.legs[0].knee.mobilizedBodyIndex());
-  const SimTK::MobilizedBody& foot = model_->getMatter().getMobilizedBody(w.legs[0].ankle.mobilizedBodyIndex());
-  const State s0 = model_->defaultState();
-  w.leg_length_m = shank.getInboardFrame(s0).p().norm() + foot.getInboardFrame(s0).p().norm();
-  w.ground_height_m = desc.contact ? desc.contact->ground_height_m : 0.0;
-  controller_ = std::make_unique<ReflexController>(model_->updForces(), model_->getMatter(), w, params);
-  model_->updSystem().realizeTopology();
-  model_->setExcitationSource(&controller_->excitationSource());
+const ReflexController& GaitSimulation::controller() const {
+  for (int i = 0; i < controllers_->size(); ++i)
+    if (const auto* r = dynamic_cast<const ReflexControllerComponent*>(&controllers_->component(i)))
+      return r->controller();
+  throw std::logic_error("GaitSimulation::controller(): the composition has no reflex controller");
+}
+
+double GaitSimulation::trunkLean(const State& s) const {
+  const GaitPhaseSource* p = controllers_->gaitPhases();
+  return p ? p->trunkLean(s) : 0.0;
+}
+
+GaitPhase GaitSimulation::phase(const State& s, int leg) const {
+  const GaitPhaseSource* p = controllers_->gaitPhases();
+  return p && leg < p->numLegs() ? p->phase(s, leg) : GaitPhase::Swing;
 }
 
 State GaitSimulation::makeInitialState() const {
   State s = model_->defaultState();
   model_->setPose(s, initial_.joints_deg);
   const auto& matter = model_->getMatter();
-  // Lift or lower the whole body so the lowest contact point is at the ground.
+  const SimTK::MobilizedBody& root = model_->getRootBody();
+  const SimTK::Rotation R_GF = root.getDefaultInboardFrame().R();  // the root's mobilizer frame F on Ground
   model_->getSystem().realize(s, SimTK::Stage::Position);
-  const auto& contact = model_->getContact();
-  double lowest = 1e30;
-  for (int i = 0; i < contact.getNumPoints(); ++i) {
-    const auto& p = contact.getPoint(i);
-    lowest = std::min(lowest, matter.getMobilizedBody(p.body).findStationLocationInGround(s, p.station_m)[1] -
-                                  p.radius_m);
+  if (model_->hasContact()) {
+    // Lift or lower the whole body along the up axis so the lowest contact point is at the initial state's
+    // clearance above the ground (default −1 mm: the supporting foot starts in contact, sensed and loaded).
+    const SimTK::Vec3 up = model_->getUpAxis();
+    const auto& contact = model_->getContact();
+    double lowest = 1e30;
+    for (int i = 0; i < contact.getNumPoints(); ++i) {
+      const auto& p = contact.getPoint(i);
+      lowest = std::min(lowest, ~matter.getMobilizedBody(p.body).findStationLocationInGround(s, p.station_m) * up -
+                                    p.radius_m);
+    }
+    const double ground = model_->getDescription().contact->ground_height_m;
+    SimTK::Vec3 p = root.getMobilizerTransform(s).p();  // root position in F
+    const SimTK::Vec3 upF = ~R_GF * up;
+    int axis = -1;
+    for (int k = 0; k < 3; ++k)
+      if (upF[k] == 1.0) axis = k;
+    const double clearance = initial_.contact_clearance_m;
+    if (axis >= 0)  // the usual case: F's axis k is up; its coordinate becomes h + ground − lowest + clearance
+      p[axis] = p[axis] + ground - lowest + clearance;
+    else
+      p += upF * (ground - lowest + clearance);
+    root.setQToFitTranslation(s, p);
   }
-  const std::string ty = "pelvis_ty";
-  std::map<std::string, double> lift;
-  const auto* cy = model_->getDescription().findCoordinate(ty);
-  if (!cy) throw InputError(model_->getDescription().file + ": the walker needs a 'pelvis_ty' coordinate");
-  const double ground = model_->getDescription().contact ? model_->getDescription().contact->ground_height_m : 0.0;
-  const double current = model_->getCoordinate(ty).angle(matter, s);  // translational: value in m
-  // 1 mm below the surface, so the supporting foot starts in contact (sensed and loaded) rather than grazing it.
-  model_->getCoordinate(ty).setAngle(matter, s, current + ground - lowest - 1e-3);
-  // Forward velocity of every body.
-  if (const auto* cx = model_->getDescription().findCoordinate("pelvis_tx")) {
-    (void)cx;
-    model_->getCoordinate("pelvis_tx").setAngularVelocity(matter, s, initial_.pelvis_vx_mps);
-  }
+  // Forward velocity of every body: the root's, with every other mobilizer at rest relative to its parent.
+  root.setUToFitLinearVelocity(s, ~R_GF * model_->getForwardAxis() * initial_.pelvis_vx_mps);
   model_->getSystem().realize(s, SimTK::Stage::Position);
-  model_->getContact().resetContactState(s);
+  if (model_->hasContact()) model_->getContact().resetContactState(s);
   for (const auto& m : model_->getMuscles()) m.setActivation(s, m.getParameters().min_excitation);
   model_->equilibrateMuscles(s);
-  controller_->initialize(s);
+  controllers_->initialize(s);
   return s;
 }
 
@@ -199,7 +196,7 @@ std::vector<double> GaitSimulation::sampleRow(const State& s) const {
   const auto& matter = model_->getMatter();
   std::vector<double> r;
   const SimTK::Vec3 com = model_->getCenterOfMass(s), v = model_->getCenterOfMassVelocity(s);
-  r.insert(r.end(), {s.getTime(), com[0], com[1], v[0], controller_->getTrunkLean(s) / kRadPerDeg});
+  r.insert(r.end(), {s.getTime(), com[0], com[1], v[0], trunkLean(s) / kRadPerDeg});
   for (const auto& n : model_->getCoordinateNames()) {
     const bool rot = model_->isRotational(n);
     const auto& c = model_->getCoordinate(n);
@@ -226,7 +223,7 @@ std::vector<double> GaitSimulation::sampleRow(const State& s) const {
     const SimTK::Vec3 grf = model_->getContact().getBodyForce(s, foot);
     r.push_back(grf[0]);
     r.push_back(grf[1]);
-    r.push_back(static_cast<double>(controller_->getPhase(s, leg)));
+    r.push_back(static_cast<double>(phase(s, leg)));
   }
   for (const auto& m : model_->getMuscles()) {
     const auto& o = m.getOutputs(s);
@@ -242,52 +239,18 @@ SimulationSummary GaitSimulation::run(const SimulationOptions& o, CsvTable* ts) 
   State s0 = makeInitialState();
   const auto& sys = model_->getSystem();
   sys.realize(s0, SimTK::Stage::Velocity);
-  const double com0 = model_->getCenterOfMass(s0)[1];
-  const double x0 = model_->getCenterOfMass(s0)[0];
-  auto integ = makeIntegrator(o, sys, controller_->maxStepSize());
+  const double x0 = ~model_->getCenterOfMass(s0) * model_->getForwardAxis();
+  auto integ = makeIntegrator(o, sys, controllers_->maxStepSize());
   SimTK::TimeStepper stepper(sys, *integ);
   stepper.initialize(s0);
   const double chunk = o.record_interval_s > 0 ? o.record_interval_s : o.check_interval_s;
   const int n = static_cast<int>(std::ceil(o.duration_s / chunk - 1e-9));
-  std::array<GaitPhase, 2> prev = {controller_->getPhase(s0, 0), controller_->getPhase(s0, 1)};
-  std::vector<double> rightTouchdowns;
   if (ts) ts->addRow(sampleRow(integ->getState()));
-  const auto& desc = model_->getDescription();
-  // The summary of an unstable run describes its last finite state. Only the quantities the summary needs are
-  // kept: copying a whole State costs as much as ~20 realizations (callgrind, docs/benchmarks.md).
-  struct EndQuantities {
-    double time_s = 0, com_x_m = 0, metabolic_energy_J = 0, limit_torque_squared_integral = 0;
-  };
-  auto endQuantities = [&](const State& st) {
-    EndQuantities e;
-    e.time_s = st.getTime();
-    e.com_x_m = model_->getCenterOfMass(st)[0];
-    for (const auto& m : model_->getMuscles()) e.metabolic_energy_J += m.getMetabolicEnergy(st);
-    for (const auto& l : model_->getSoftLimits()) e.limit_torque_squared_integral += l.getIntegratedSquaredTorque(st);
-    return e;
-  };
-  EndQuantities lastGood = endQuantities(integ->getState());
-  // Sampled statistics for the optimizer's terms (see SimulationSummary).
-  const SimTK::MobilizedBody& trunkBody =
-      model_->getMatter().getMobilizedBody(model_->getCoordinate(desc.legs[0].joints.at("hip")).mobilizedBodyIndex())
-          .getParentMobilizedBody();
-  const SimTK::Vec3 headStation = 2.0 * trunkBody.getBodyMassCenterStation(s0);
-  double sumLean = 0, sumLean2 = 0, sumHead2 = 0, sumTau2 = 0, sumA2 = 0;
-  long samples = 0;
-  auto accumulate = [&](const State& st) {
-    sys.realize(st, SimTK::Stage::Acceleration);
-    const double lean = controller_->getTrunkLean(st);
-    sumLean += lean;
-    sumLean2 += lean * lean;
-    sumHead2 += trunkBody.findStationAccelerationInGround(st, headStation).normSqr();
-    for (const auto& L : desc.legs)
-      for (const char* j : {"hip", "knee", "ankle"}) {
-        const double tau = muscleTorque(st, L, j);
-        sumTau2 += tau * tau;
-      }
-    for (const auto& m : model_->getMuscles()) sumA2 += m.getActivation(st) * m.getActivation(st);
-    ++samples;
-  };
+  const FallDetector falls(*model_, o, s0);
+  StepCounter steps(controllers_->gaitPhases(), s0);
+  GaitStatistics statistics(*model_, *controllers_, s0);
+  // The summary of an unstable run describes its last finite state.
+  EndQuantities lastGood = endQuantities(*model_, integ->getState());
   const std::string fixedStepHint = isFixedStep(o.integrator) ? " (a fixed step too large for a stiff model? try an error-controlled "
                                                 "integrator, e.g. see2; docs/benchmarks.md)"
                                               : "";
@@ -308,24 +271,11 @@ SimulationSummary GaitSimulation::run(const SimulationOptions& o, CsvTable* ts) 
       break;
     }
     sys.realize(s, SimTK::Stage::Velocity);
-    for (int leg = 0; leg < 2; ++leg) {
-      const GaitPhase ph = controller_->getPhase(s, leg);
-      if (isStance(ph) && !isStance(prev[leg])) {
-        ++sum.steps;
-        if (leg == 0) rightTouchdowns.push_back(controller_->getLegState(s, leg).phase_start_time_s);
-      }
-      prev[leg] = ph;
-    }
-    lastGood = endQuantities(s);
-    accumulate(s);
+    steps.update(s);
+    lastGood = endQuantities(*model_, s);
+    statistics.sample(s);
     if (ts) ts->addRow(sampleRow(s));
-    // Fall detection.
-    bool fell = model_->getCenterOfMass(s)[1] < o.fall_com_height_fraction * com0;
-    for (const auto& L : desc.legs) {
-      const auto& shank = model_->getMatter().getMobilizedBody(model_->getCoordinate(L.joints.at("knee")).mobilizedBodyIndex());
-      if (shank.getBodyOriginLocation(s)[1] < o.fall_knee_height_m) fell = true;
-    }
-    if (fell && !sum.fell) {
+    if (falls.hasFallen(s) && !sum.fell) {
       sum.fell = true;
       sum.fall_time_s = s.getTime();
       sum.status = "fell";
@@ -335,31 +285,25 @@ SimulationSummary GaitSimulation::run(const SimulationOptions& o, CsvTable* ts) 
   }
   if (sum.status != "unstable") {
     sys.realize(integ->getState(), SimTK::Stage::Velocity);
-    lastGood = endQuantities(integ->getState());
+    lastGood = endQuantities(*model_, integ->getState());
   }
   sum.simulated_time_s = lastGood.time_s;
-  sum.distance_m = lastGood.com_x_m - x0;
+  sum.distance_m = lastGood.com_forward_m - x0;
   sum.mean_speed_mps = sum.simulated_time_s > 0 ? sum.distance_m / sum.simulated_time_s : 0;
   sum.metabolic_energy_J = lastGood.metabolic_energy_J;
-  const double limitSq = lastGood.limit_torque_squared_integral;
-  const MetabolicEnergyModel& met = model_->getMetabolicModel();
   const double mass = model_->getTotalMass();
-  sum.basal_energy_J = met.basalRate(mass) * sum.simulated_time_s;
+  // Basal metabolism belongs to the muscle set's metabolic model; a model without muscles has none.
+  sum.basal_energy_J = model_->getMuscles().empty() ? 0.0 : model_->getMetabolicModel().basalRate(mass) * sum.simulated_time_s;
   if (sum.simulated_time_s > 0) {
     sum.mean_metabolic_rate_W = (sum.metabolic_energy_J + sum.basal_energy_J) / sum.simulated_time_s;
-    sum.limit_torque_squared_mean = limitSq / sum.simulated_time_s;
+    sum.limit_torque_squared_mean = lastGood.limit_torque_squared_integral / sum.simulated_time_s;
   }
-  if (samples > 0) {
-    sum.trunk_lean_mean_rad = sumLean / samples;
-    sum.trunk_lean_squared_mean_rad2 = sumLean2 / samples;
-    sum.head_acceleration_squared_mean = sumHead2 / samples;
-    sum.muscle_torque_squared_mean = sumTau2 / samples;
-    sum.activation_squared_mean = sumA2 / samples;
-  }
+  statistics.writeTo(&sum);
   sum.cost_of_transport_J_per_kg_m =
       sum.distance_m > 0.01 ? (sum.metabolic_energy_J + sum.basal_energy_J) / (mass * sum.distance_m) : 0.0;
-  if (rightTouchdowns.size() >= 2)
-    sum.stride_time_s = (rightTouchdowns.back() - rightTouchdowns.front()) / (rightTouchdowns.size() - 1);
+  sum.steps = steps.steps;
+  const auto& td = steps.firstLegTouchdowns;
+  if (td.size() >= 2) sum.stride_time_s = (td.back() - td.front()) / (td.size() - 1);
   sum.integrator_steps = integ->getNumStepsTaken();
   sum.realizations = integ->getNumRealizations();
   sum.integrator_steps_attempted = integ->getNumStepsAttempted();

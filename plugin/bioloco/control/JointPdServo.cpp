@@ -1,0 +1,105 @@
+#include "bioloco/control/JointPdServo.h"
+
+#include <cmath>
+
+#include "bioloco/core/CustomForceHandle.h"
+#include "bioloco/core/Units.h"
+#include "bioloco/io/InputError.h"
+
+namespace bioloco {
+
+JointPdServoParameters parseJointPdServoParameters(const YamlNode& entry) {
+  entry.expectKeys({"type", "servos"}, {"name"});
+  JointPdServoParameters p;
+  p.name = entry.getString("name", "joint_pd");
+  const YamlNode servos = entry["servos"];
+  if (!servos.isSequence()) throw servos.error("expected a list of servos");
+  for (std::size_t i = 0; i < servos.size(); ++i) {
+    const YamlNode s = servos[i];
+    PdServoParameters sp;
+    if (s.has("target_deg")) {  // rotational
+      s.expectKeys({"coordinate", "kp_Nm_per_rad", "kd_Nms_per_rad", "target_deg"}, {"max_torque_Nm"});
+      sp.kp = s.getDouble("kp_Nm_per_rad", Range::nonNegative());
+      sp.kd = s.getDouble("kd_Nms_per_rad", Range::nonNegative());
+      sp.target = s.getDouble("target_deg", Range::closed(-360, 360)) * kRadPerDeg;
+      if (s.has("max_torque_Nm")) sp.max_torque = s.getDouble("max_torque_Nm", Range::positive());
+    } else {  // translational
+      s.expectKeys({"coordinate", "kp_N_per_m", "kd_Ns_per_m", "target_m"}, {"max_force_N"});
+      sp.kp = s.getDouble("kp_N_per_m", Range::nonNegative());
+      sp.kd = s.getDouble("kd_Ns_per_m", Range::nonNegative());
+      sp.target = s.getDouble("target_m", Range::closed(-1e3, 1e3));
+      if (s.has("max_force_N")) sp.max_torque = s.getDouble("max_force_N", Range::positive());
+    }
+    sp.coordinate = s.getString("coordinate");
+    sp.where = s["coordinate"].location() + ": key '" + s["coordinate"].path() + "'";
+    p.servos.push_back(sp);
+  }
+  return p;
+}
+
+/** The force element: mobility forces only, evaluated from (q, u) at every realization. */
+class JointPdServo::Impl : public SimTK::Force::Custom::Implementation {
+ public:
+  Impl(const SimTK::SimbodyMatterSubsystem& matter, const JointPdServo& owner) : matter_(matter), owner_(owner) {}
+  void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&, SimTK::Vector_<SimTK::Vec3>&,
+                 SimTK::Vector& mobilityForces) const override {
+    for (std::size_t i = 0; i < owner_.coordinates_.size(); ++i)
+      owner_.coordinates_[i].applyTorque(matter_, s, owner_.torque(s, static_cast<int>(i)), mobilityForces);
+  }
+  SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
+
+ private:
+  const SimTK::SimbodyMatterSubsystem& matter_;
+  const JointPdServo& owner_;
+};
+
+namespace {
+class ServoForceHandle : public CustomForceHandle {
+ public:
+  ServoForceHandle(SimTK::GeneralForceSubsystem& forces, SimTK::Force::Custom::Implementation* impl)
+      : CustomForceHandle(forces, impl) {}
+};
+}  // namespace
+
+JointPdServo::JointPdServo(MusculoskeletalModel& model, const JointPdServoParameters& parameters,
+                           const std::string& source)
+    : parameters_(parameters), matter_(&model.getMatter()) {
+  for (const PdServoParameters& s : parameters_.servos) {
+    if (!model.getDescription().findCoordinate(s.coordinate)) {
+      std::string known;
+      for (const auto& c : model.getCoordinateNames()) known += (known.empty() ? "" : ", ") + c;
+      const std::string where = !s.where.empty() ? s.where : source;
+      throw InputError((where.empty() ? std::string() : where + ": ") + "component '" + parameters_.name +
+                       "': coordinate '" + s.coordinate + "' is not in model " + model.getDescription().file +
+                       "; known: " + known);
+    }
+    coordinates_.push_back(model.getCoordinate(s.coordinate));
+  }
+  ServoForceHandle(model.updForces(), new Impl(model.getMatter(), *this));
+}
+
+JointPdServo::~JointPdServo() = default;
+
+std::vector<std::string> JointPdServo::drivenCoordinates() const {
+  std::vector<std::string> out;
+  for (const auto& s : parameters_.servos) out.push_back(s.coordinate);
+  return out;
+}
+
+double JointPdServo::torque(const SimTK::State& s, int i) const {
+  const PdServoParameters& p = parameters_.servos[i];
+  const JointCoordinate& c = coordinates_[i];
+  const double tau = p.kp * (p.target - c.angle(*matter_, s)) - p.kd * c.angularVelocity(*matter_, s);
+  return std::max(-p.max_torque, std::min(p.max_torque, tau));
+}
+
+double JointPdServo::jointTorqueSquared(const SimTK::State& s) const {
+  double sum = 0;
+  for (std::size_t i = 0; i < coordinates_.size(); ++i) {
+    const double tau = torque(s, static_cast<int>(i));
+    sum += tau * tau;
+  }
+  return sum;
+}
+
+}  // namespace bioloco

@@ -1,0 +1,70 @@
+#pragma once
+/** @file
+ * Joint-space PD servos (paper §4.4: "the remaining DOFs are controlled by PD servos"), as one Simbody force
+ * element for any number of coordinates: τ = k_p·(θ_target − θ) − k_d·θ̇ on each coordinate's inner angle θ
+ * (rad; metres for a translational coordinate, N and N/m then), optionally clamped to ±τ_max. A controller
+ * component (type `joint_pd` in controller files) that drives joint torques only.
+ *
+ * File entry (a `components:` item of a composition file, docs/controller_format.md):
+ *   - type: joint_pd
+ *     name: posture
+ *     servos:
+ *       - {coordinate: hip_r, kp_Nm_per_rad: 2000, kd_Nms_per_rad: 100, target_deg: 180}
+ *       - {coordinate: pelvis_tx, kp_N_per_m: 10, kd_Ns_per_m: 1, target_m: 0, max_force_N: 50}
+ */
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "bioloco/control/ControllerComponent.h"
+#include "bioloco/core/JointCoordinate.h"
+#include "bioloco/io/YamlNode.h"
+#include "bioloco/model/MusculoskeletalModel.h"
+
+namespace bioloco {
+
+/** One servo. Gains are per inner-angle unit: N·m/rad and N·m·s/rad (rotational), N/m and N·s/m (translational). */
+struct PdServoParameters {
+  std::string coordinate;
+  double kp = 0;
+  double kd = 0;
+  double target = 0;  ///< inner angle (rad) or position (m)
+  double max_torque = std::numeric_limits<double>::infinity();  ///< |τ| limit (N·m or N)
+  /** Where the coordinate was named ("FILE:LINE:COL: key 'PATH'"), for errors at wiring time; may be empty. */
+  std::string where;
+};
+
+struct JointPdServoParameters {
+  std::string name = "joint_pd";
+  std::vector<PdServoParameters> servos;
+};
+
+/** Parses a `type: joint_pd` entry (InputError with file:line:column:key; coordinates are checked when the
+ *  component is connected to a model). */
+JointPdServoParameters parseJointPdServoParameters(const YamlNode& entry);
+
+class JointPdServo : public ControllerComponent {
+ public:
+  /** Adds the servos' force element to `model` (before its Topology is realized). Throws InputError naming
+   *  `source` when a coordinate is not in the model. */
+  JointPdServo(MusculoskeletalModel& model, const JointPdServoParameters& parameters, const std::string& source = "");
+  ~JointPdServo() override;
+  JointPdServo(const JointPdServo&) = delete;  // its force element refers to it
+  JointPdServo& operator=(const JointPdServo&) = delete;
+
+  const std::string& name() const override { return parameters_.name; }
+  const char* type() const override { return "joint_pd"; }
+  std::vector<std::string> drivenCoordinates() const override;
+  double jointTorqueSquared(const SimTK::State& state) const override;
+  /** The torque servo `i` applies in `state` (N·m or N, on the inner angle); Stage::Velocity. */
+  double torque(const SimTK::State& state, int i) const;
+  const JointPdServoParameters& parameters() const { return parameters_; }
+
+ private:
+  class Impl;
+  JointPdServoParameters parameters_;
+  std::vector<JointCoordinate> coordinates_;
+  const SimTK::SimbodyMatterSubsystem* matter_ = nullptr;
+};
+
+}  // namespace bioloco

@@ -1,0 +1,46 @@
+#pragma once
+/** @file
+ * Means of quantities sampled every record/check interval of a gait simulation, for the optimizer's task and
+ * effort terms (optimization/GaitObjective.h, paper §5.1): upper-body orientation Θ and Θ², the head point's
+ * squared acceleration, Σ τ² of the sagittal muscle torques (hip, knee, ankle of each leg), Σ a² of the MTUs and
+ * Σ τ² of the controllers' joint-servo torques (the paper's J_R).
+ */
+#include <array>
+#include <utility>
+#include <vector>
+
+#include <Simbody.h>
+
+#include "bioloco/control/ControllerComposition.h"
+#include "bioloco/model/MusculoskeletalModel.h"
+#include "bioloco/simulation/SimulationSummary.h"
+
+namespace bioloco {
+
+class GaitStatistics {
+ public:
+  /** `initial` (Stage::Position) fixes the head station: the trunk station at twice its COM offset from the trunk
+   *  frame origin (for the GH2010 HAT, 0.70 m above the hip); the trunk is the parent of the first leg's hip
+   *  body. A model without legs samples no head acceleration. */
+  GaitStatistics(const MusculoskeletalModel& model, const ControllerComposition& controllers,
+                 const SimTK::State& initial);
+  /** Adds one sample; realizes `state` to Acceleration. */
+  void sample(const SimTK::State& state);
+  /** Writes the means into `summary` (unchanged when nothing was sampled). */
+  void writeTo(SimulationSummary* summary) const;
+  /** Σ over the leg's MTUs of their torque on muscle-set joint `joint` (0 hip, 1 knee, 2 ankle), N·m on the inner
+   *  angle; Stage::Dynamics. */
+  double muscleTorque(const SimTK::State& state, int leg, int joint) const;
+
+ private:
+  const MusculoskeletalModel& model_;
+  const ControllerComposition& controllers_;
+  const SimTK::MobilizedBody* trunk_ = nullptr;
+  SimTK::Vec3 headStation_{0};
+  /** Per leg and joint (hip, knee, ankle): (MTU index, attachment index) pairs, in MTU order. */
+  std::vector<std::array<std::vector<std::pair<int, int>>, 3>> torqueTerms_;
+  double sumLean_ = 0, sumLean2_ = 0, sumHead2_ = 0, sumTau2_ = 0, sumA2_ = 0, sumServo2_ = 0;
+  long samples_ = 0;
+};
+
+}  // namespace bioloco

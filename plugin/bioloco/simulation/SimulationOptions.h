@@ -1,0 +1,36 @@
+#pragma once
+/** @file Options of one gait simulation (Ceres style: one struct in, defaults measured in docs/benchmarks.md). */
+#include "bioloco/core/IntegratorKind.h"
+#include "bioloco/model/ModelDescription.h"
+
+namespace bioloco {
+
+struct SimulationOptions {
+  double duration_s = 10.0;
+  /** Semi-explicit Euler at a fixed 1/1200 s step: the fastest stable choice for the default (non-stiff) walker,
+   *  like the paper's fixed-step scheme (docs/benchmarks.md, integrator table). A stiff model (e.g.
+   *  gh2010_walker_literal.yaml) needs an error-controlled integrator instead: SemiExplicitEuler2 at 1e-3. */
+  IntegratorKind integrator = IntegratorKind::FixedSemiExplicitEuler;
+  /** Relative accuracy of the error-controlled integrators. */
+  double accuracy = 1e-3;
+  /** Step of the fixed-step integrators (s). The paper uses 1/2400 s; the default walker is stable and within
+   *  ~3 % of a tight reference's mean speed at 1/1200 s (docs/benchmarks.md). */
+  double fixed_step_s = 1.0 / 1200;
+  /** Time-series sample interval (s); 0 records nothing. */
+  double record_interval_s = 0.01;
+  /** Integrator chunk length (s): fall and NaN checks happen at this rate when not recording. */
+  double check_interval_s = 0.01;
+  /** A fall: the whole-body COM height along the up axis below this fraction of its initial value (SCONE: 0.85
+   *  of initial COM height for its GaitMeasure; bioloco uses 0.75 for a planar walker), or a knee (the origin
+   *  of a leg's knee body) lower than `fall_knee_height_m` (a non-foot body part at the ground). */
+  double fall_com_height_fraction = 0.75;
+  double fall_knee_height_m = 0.1;
+  /** End the run as soon as it has fallen. */
+  bool stop_on_fall = true;
+};
+
+/** Applies a model file's `simulation:` block (integrator, and accuracy / fixed step if given) to `options`;
+ *  no-op when the model has none. Callers apply it only when the user named no integrator. */
+void applyIntegratorHint(const ModelDescription& model, SimulationOptions* options);
+
+}  // namespace bioloco

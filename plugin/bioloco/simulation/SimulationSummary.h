@@ -1,0 +1,38 @@
+#pragma once
+/** @file What one gait simulation produced (the numbers of summary.yaml and of the optimizer's terms). */
+#include <string>
+
+namespace bioloco {
+
+struct SimulationSummary {
+  std::string status = "ok";        ///< ok | fell | unstable (NaN or integrator failure)
+  std::string reason;               ///< human-readable cause when not ok
+  bool fell = false;
+  double fall_time_s = 0;
+  double simulated_time_s = 0;
+  double distance_m = 0;            ///< COM displacement along the model's forward axis
+  double mean_speed_mps = 0;        ///< distance / simulated time
+  int steps = 0;                    ///< touchdowns (all legs) after the start, from the controller's gait phases
+  double stride_time_s = 0;         ///< mean interval between touchdowns of the first leg (0 if < 2)
+  double metabolic_energy_J = 0;    ///< Σ muscles ∫Ė dt
+  double basal_energy_J = 0;        ///< Ḃ·T
+  double cost_of_transport_J_per_kg_m = 0;  ///< (E_muscles + E_basal)/(M·distance)
+  double mean_metabolic_rate_W = 0; ///< J_M = Ḃ + E_muscles/T (paper §5.1)
+  double limit_torque_squared_mean = 0;     ///< J_L = (1/T)∫Σ τ_limit² dt (N²·m²)
+  // Means over the samples taken every record/check interval (for the optimizer's task and effort terms):
+  double trunk_lean_mean_rad = 0;           ///< mean Θ (forward lean +)
+  double trunk_lean_squared_mean_rad2 = 0;  ///< mean Θ²
+  /** Mean squared acceleration of the head point (m²/s⁴): the trunk station at twice its COM offset from the
+   *  trunk frame origin (for the GH2010 HAT, 0.70 m above the hip), Wang et al. 2010's head stability. */
+  double head_acceleration_squared_mean = 0;
+  double muscle_torque_squared_mean = 0;    ///< mean Σ_joints τ_muscle² over sagittal hip, knee, ankle (N²·m²)
+  double activation_squared_mean = 0;       ///< mean Σ_MTUs a²
+  /** mean Σ τ² of the controllers' joint-servo torques (N²·m²): the paper's J_R over the DOFs its servos drive. */
+  double servo_torque_squared_mean = 0;
+  double wall_time_s = 0;
+  double real_time_factor = 0;      ///< simulated / wall
+  long long integrator_steps = 0, realizations = 0;
+  long long integrator_steps_attempted = 0;  ///< including rejected steps
+};
+
+}  // namespace bioloco
