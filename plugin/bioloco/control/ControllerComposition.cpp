@@ -104,6 +104,7 @@ ControllerComposition::ControllerComposition(MusculoskeletalModel& model, const 
     : model_(model) {
   std::vector<int> driver;  // channel → component index
   for (const auto& make : d.components) {
+    model.updSystem().realizeTopology();  // components may read the model's default state while wiring
     components_.push_back(make(model));
     const ControllerComponent& c = *components_.back();
     for (int ch : c.drivenMuscleChannels()) {

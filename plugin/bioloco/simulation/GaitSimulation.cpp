@@ -176,6 +176,8 @@ std::vector<std::string> GaitSimulation::timeSeriesColumns() const {
     const std::string& n = m.getParameters().name;
     for (const char* q : {"_u", "_a", "_F_N", "_lCE_norm", "_vCE_mps", "_metabolic_W"}) c.push_back(n + q);
   }
+  if (model_->hasContact())
+    for (const char* a : {"x", "y", "z"}) c.push_back(std::string("grf_total_") + a + "_N");
   return c;
 }
 
@@ -204,7 +206,7 @@ std::vector<double> GaitSimulation::sampleRow(const State& s) const {
     r.push_back(c.angularVelocity(matter, s) / (rot ? kRadPerDeg : 1.0));
   }
   const auto& desc = model_->getDescription();
-  for (int leg = 0; leg < 2; ++leg) {
+  for (int leg = 0; leg < static_cast<int>(desc.legs.size()); ++leg) {
     const auto& L = desc.legs[leg];
     const double hip = model_->getCoordinate(L.joints.at("hip")).angle(matter, s);
     const double knee = model_->getCoordinate(L.joints.at("knee")).angle(matter, s);
@@ -229,6 +231,11 @@ std::vector<double> GaitSimulation::sampleRow(const State& s) const {
     const auto& o = m.getOutputs(s);
     r.insert(r.end(), {o.excitation, o.activation, o.kin.tendon_force_N, o.kin.normalized_fiber_length,
                        o.kin.fiber_velocity_mps, o.metabolic.total_W});
+  }
+  if (model_->hasContact()) {  // the sum over all contact points (N, Ground)
+    SimTK::Vec3 total(0);
+    for (const auto& p : model_->getContact().getOutputs(s)) total += p.force();
+    r.insert(r.end(), {total[0], total[1], total[2]});
   }
   return r;
 }

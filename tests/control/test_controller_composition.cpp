@@ -1,0 +1,170 @@
+// Controller components composed from files: PD servos alone hold the walker standing, a composition that names a
+// reflex file equals that file, a user-registered component type works from a file, and bad compositions give
+// errors with file:line:column:key.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "../support/TestFiles.h"
+#include "bioloco/control/ControllerComposition.h"
+#include "bioloco/control/JointPdServo.h"
+#include "bioloco/core/Units.h"
+#include "bioloco/io/InputError.h"
+#include "bioloco/simulation/GaitSimulation.h"
+
+namespace bioloco {
+namespace {
+
+std::string src(const std::string& rel) { return test::sourcePath(rel); }
+
+std::string writeFile(const std::string& dir, const std::string& name, const std::string& text) {
+  const std::string path = dir + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string expectInputError(const std::string& model, const std::string& controller) {
+  try {
+    GaitSimulation(model, controller);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no InputError";
+  return "";
+}
+
+TEST(ControllerComposition, PdServosFromAFileHoldTheWalkerStandingForFiveSeconds) {
+  const GaitSimulation sim(src("models/gh2010_walker.yaml"), src("models/controllers/stand_pd.yaml"));
+  ASSERT_EQ(sim.controllers().size(), 1);
+  EXPECT_STREQ(sim.controllers().component(0).type(), "joint_pd");
+  EXPECT_EQ(sim.controllers().gaitPhases(), nullptr);
+  SimulationOptions o;
+  o.duration_s = 5.0;
+  CsvTable ts(sim.timeSeriesColumns());
+  const SimulationSummary s = sim.run(o, &ts);
+  ASSERT_EQ(s.status, "ok") << s.reason;
+  EXPECT_FALSE(s.fell);
+  EXPECT_NEAR(s.simulated_time_s, 5.0, 1e-9);
+  const std::size_t y = ts.column("com_y_m"), pitch = ts.column("trunk_pitch_deg");
+  double maxDy = 0, maxPitch = 0;
+  for (std::size_t i = 0; i < ts.rows(); ++i) {
+    maxDy = std::max(maxDy, std::abs(ts.at(i, y) - ts.at(0, y)));
+    maxPitch = std::max(maxPitch, std::abs(ts.at(i, pitch)));
+  }
+  EXPECT_LT(maxDy, 0.005);      // the COM stays within 5 mm of its standing height
+  EXPECT_LT(maxPitch, 2.0);     // and the trunk within 2° of upright
+  EXPECT_LT(std::abs(s.distance_m), 0.03);
+  // The feet carry the body weight at the end: m g = 80 · 9.81 N.
+  const std::size_t last = ts.rows() - 1;
+  EXPECT_NEAR(ts.at(last, ts.column("grf_total_y_N")), 80 * 9.81, 0.02 * 80 * 9.81);
+  EXPECT_GT(s.servo_torque_squared_mean, 0.0);  // J_R: the servos carry the load
+  EXPECT_EQ(s.steps, 0);
+}
+
+TEST(ControllerComposition, ServoTorqueIsKpTimesErrorMinusKdTimesRate) {
+  const GaitSimulation sim(src("models/gh2010_walker.yaml"), src("models/controllers/stand_pd.yaml"));
+  const auto& servo = dynamic_cast<const JointPdServo&>(sim.controllers().component(0));
+  SimTK::State s = sim.model().defaultState();
+  const auto& hip = sim.model().getCoordinate("hip_r");
+  hip.setAngle(sim.model().getMatter(), s, 170 * kRadPerDeg);     // 10° below the 180° target
+  hip.setAngularVelocity(sim.model().getMatter(), s, 0.5);        // rad/s
+  sim.model().getSystem().realize(s, SimTK::Stage::Velocity);
+  // hip_r: kp 800 N·m/rad, kd 40 N·m·s/rad → τ = 800 · (10° in rad) − 40 · 0.5 = 139.626 − 20 = 119.626 N·m.
+  EXPECT_NEAR(servo.torque(s, 0), 800 * 10 * kRadPerDeg - 40 * 0.5, 1e-9);
+  EXPECT_NEAR(servo.torque(s, 0), 119.62634015954636, 1e-9);
+}
+
+TEST(ControllerComposition, AReflexFileNamedByACompositionEqualsTheFileItself) {
+  const std::string dir = test::freshOutputDir("composition_reflex");
+  const std::string walk = src("models/controllers/walk_1.25_default.yaml");
+  const std::string comp = writeFile(dir, "walk.yaml",
+      "format: bioloco-composition/1\ncomponents:\n  - {type: reflex, file: " + walk + "}\n" +
+      "initial_state:\n" + test::readFile(walk).substr(test::readFile(walk).find("initial_state:\n") + 15));
+  const GaitSimulation a(src("models/gh2010_walker.yaml"), walk), b(src("models/gh2010_walker.yaml"), comp);
+  SimulationOptions o;
+  o.duration_s = 1.0;
+  o.record_interval_s = 0;
+  const SimulationSummary x = a.run(o), y = b.run(o);
+  EXPECT_EQ(x.distance_m, y.distance_m);
+  EXPECT_EQ(x.metabolic_energy_J, y.metabolic_energy_J);
+  EXPECT_EQ(x.steps, y.steps);
+  EXPECT_STREQ(b.controllers().component(0).type(), "reflex");
+  EXPECT_NE(b.controllers().gaitPhases(), nullptr);
+}
+
+/** A user-written component: constant excitation on one MTU. */
+class ConstantExcitation : public ControllerComponent, public ExcitationSource {
+ public:
+  ConstantExcitation(MusculoskeletalModel& model, const std::string& muscle, double u)
+      : channel_(model.getMuscleChannel(muscle)), u_(u) {}
+  const std::string& name() const override { return name_; }
+  const char* type() const override { return "constant_excitation"; }
+  std::vector<int> drivenMuscleChannels() const override { return {channel_}; }
+  const ExcitationSource* excitationSource() const override { return this; }
+  double getExcitation(const SimTK::State&, int) const override { return u_; }
+
+ private:
+  std::string name_ = "constant";
+  int channel_;
+  double u_;
+};
+
+TEST(ControllerComposition, AUserRegisteredComponentTypeWorksFromAFile) {
+  registerControllerComponentType("constant_excitation", [](const YamlNode& entry, const std::string&) {
+    entry.expectKeys({"type", "muscle", "u"});
+    const std::string muscle = entry.getString("muscle");
+    const double u = entry.getDouble("u", Range::closed(0, 1));
+    return ControllerComponentFactory([muscle, u](MusculoskeletalModel& m) -> std::unique_ptr<ControllerComponent> {
+      return std::make_unique<ConstantExcitation>(m, muscle, u);
+    });
+  });
+  const std::string dir = test::freshOutputDir("composition_user");
+  const std::string comp = writeFile(dir, "c.yaml",
+      "format: bioloco-composition/1\ncomponents:\n"
+      "  - {type: constant_excitation, muscle: SOL_r, u: 0.7}\n"
+      "  - type: joint_pd\n    servos: [{coordinate: hip_r, kp_Nm_per_rad: 100, kd_Nms_per_rad: 1, target_deg: 180}]\n"
+      "initial_state: {pelvis_vx_mps: 0, joints_deg: {}}\n");
+  const GaitSimulation sim(src("models/gh2010_walker.yaml"), comp);
+  ASSERT_EQ(sim.controllers().size(), 2);
+  SimTK::State s = sim.makeInitialState();
+  sim.model().getSystem().realize(s, SimTK::Stage::Dynamics);
+  EXPECT_EQ(sim.model().getMuscle("SOL_r").getOutputs(s).excitation, 0.7);
+  // Undriven MTUs get 0, clamped to their minimum excitation.
+  EXPECT_EQ(sim.model().getMuscle("SOL_l").getOutputs(s).excitation,
+            sim.model().getMuscle("SOL_l").getParameters().min_excitation);
+}
+
+TEST(ControllerComposition, BadCompositionsNameFileLineAndKey) {
+  const std::string dir = test::freshOutputDir("composition_bad");
+  const std::string model = src("models/gh2010_walker.yaml");
+  // A servo on a coordinate the model lacks.
+  std::string m = expectInputError(model, writeFile(dir, "a.yaml",
+      "format: bioloco-composition/1\ncomponents:\n  - type: joint_pd\n"
+      "    servos: [{coordinate: hip_x, kp_Nm_per_rad: 1, kd_Nms_per_rad: 1, target_deg: 0}]\n"));
+  EXPECT_NE(m.find("a.yaml:4:"), std::string::npos) << m;
+  EXPECT_NE(m.find("components[0].servos[0].coordinate"), std::string::npos) << m;
+  EXPECT_NE(m.find("hip_x"), std::string::npos) << m;
+  EXPECT_NE(m.find("hip_r"), std::string::npos) << m;  // lists the known coordinates
+  // An unknown component type lists the known ones.
+  m = expectInputError(model, writeFile(dir, "b.yaml", "format: bioloco-composition/1\ncomponents:\n  - {type: magic}\n"));
+  EXPECT_NE(m.find("b.yaml:3:"), std::string::npos) << m;
+  EXPECT_NE(m.find("components[0].type"), std::string::npos) << m;
+  EXPECT_NE(m.find("joint_pd"), std::string::npos) << m;
+  // An unknown key in a servo.
+  m = expectInputError(model, writeFile(dir, "c.yaml",
+      "format: bioloco-composition/1\ncomponents:\n  - type: joint_pd\n"
+      "    servos: [{coordinate: hip_r, kp_Nm_per_rad: 1, kd_Nms_per_rad: 1, target_deg: 0, kq: 3}]\n"));
+  EXPECT_NE(m.find("c.yaml:4:"), std::string::npos) << m;
+  EXPECT_NE(m.find("kq"), std::string::npos) << m;
+  // Two components driving the same MTUs.
+  const std::string walk = src("models/controllers/walk_1.25_default.yaml");
+  m = expectInputError(model, writeFile(dir, "d.yaml",
+      "format: bioloco-composition/1\ncomponents:\n  - {type: reflex, file: " + walk + "}\n  - {type: reflex, file: " +
+      walk + "}\n"));
+  EXPECT_NE(m.find("d.yaml"), std::string::npos) << m;
+  EXPECT_NE(m.find("driven by two components"), std::string::npos) << m;
+}
+
+}  // namespace
+}  // namespace bioloco

@@ -1,0 +1,85 @@
+// A free (6-DOF, quaternion) root: a box dropped on four contact points falls under gravity, lands and settles,
+// checked from the record.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "../support/TestFiles.h"
+#include "bioloco/io/InputError.h"
+#include "bioloco/simulation/GaitSimulation.h"
+
+namespace bioloco {
+namespace {
+
+TEST(FreeRoot, ADroppedBoxFallsLandsAndSettlesAtItsStaticPenetration) {
+  const GaitSimulation sim(test::sourcePath("tests/simulation/data/free_box.yaml"),
+                           test::sourcePath("tests/simulation/data/drop_box.yaml"));
+  SimulationOptions o;
+  o.duration_s = 6.0;
+  o.stop_on_fall = false;  // the box's COM drops by more than a quarter of its height: that is the test
+  CsvTable ts(sim.timeSeriesColumns());
+  const SimulationSummary s = sim.run(o, &ts);
+  ASSERT_NE(s.status, "unstable") << s.reason;
+  const std::size_t y = ts.column("com_y_m"), fy = ts.column("grf_total_y_N"), vx = ts.column("box_tx_vel_mps");
+  const std::size_t last = ts.rows() - 1;
+  // Start: lowest contact point 0.2 m above the ground, box centre 0.1 m above its bottom corners.
+  EXPECT_NEAR(ts.at(0, y), 0.3, 1e-12);
+  EXPECT_NEAR(ts.at(0, vx), 0.5, 1e-12);
+  // Free fall until touchdown: semi-explicit Euler at h = 1/1200 s gives y_n = 0.3 − g h² n(n+1)/2 exactly
+  // (u first, then q), at t = 0.1 s (n = 120) 0.250541 m, vs the exact 0.3 − g t²/2 = 0.250950 m.
+  const std::size_t i01 = 10;
+  const double h = 1.0 / 1200;
+  EXPECT_NEAR(ts.at(i01, 0), 0.1, 1e-12);
+  EXPECT_NEAR(ts.at(i01, y), 0.3 - 9.81 * h * h * 120 * 121 / 2, 1e-12);
+  EXPECT_EQ(ts.at(i01, fy), 0.0);
+  // It lands: at some time the contact carries more than its weight (the impact).
+  double maxF = 0;
+  for (std::size_t i = 0; i < ts.rows(); ++i) maxF = std::max(maxF, ts.at(i, fy));
+  EXPECT_GT(maxF, 10 * 9.81);
+  // Settled (it bounces for ~4 s: GH2010's vertical damping is light): over the last 0.5 s the contact force is
+  // m g, the height the static penetration below 0.1 m, 0.1 − m g/(4 k) = 0.1 − 98.1/40000, and it is at rest.
+  double meanF = 0, meanY = 0, maxV = 0;
+  int n = 0;
+  for (std::size_t i = 0; i < ts.rows(); ++i)
+    if (ts.at(i, 0) >= 5.5) {
+      meanF += ts.at(i, fy), meanY += ts.at(i, y), maxV = std::max(maxV, std::abs(ts.at(i, vx))), ++n;
+    }
+  ASSERT_GT(n, 40);
+  EXPECT_NEAR(meanF / n, 10 * 9.81, 0.005 * 98.1);
+  EXPECT_NEAR(meanY / n, 0.1 - 98.1 / 40000.0, 2e-5);
+  EXPECT_LT(maxV, 5e-3);
+  EXPECT_NEAR(ts.at(last, ts.column("grf_total_z_N")), 0.0, 1e-9);  // nothing pushes it sideways
+  // Distance is measured along +x: the box slid forward on landing before friction stopped it.
+  EXPECT_GT(s.distance_m, 0.05);
+  EXPECT_EQ(s.steps, 0);               // no gait state machine
+  EXPECT_EQ(s.basal_energy_J, 0.0);    // no muscles, no metabolic model
+}
+
+TEST(FreeRoot, FallDetectionUsesTheHeightAlongTheUpAxis) {
+  const GaitSimulation sim(test::sourcePath("tests/simulation/data/free_box.yaml"),
+                           test::sourcePath("tests/simulation/data/drop_box.yaml"));
+  SimulationOptions o;
+  o.duration_s = 1.0;
+  o.record_interval_s = 0;
+  const SimulationSummary s = sim.run(o);
+  // COM 0.3 m → below 0.75 · 0.3 = 0.225 m after sqrt(2 · 0.075 / 9.81) = 0.124 s: the first 10 ms check after.
+  EXPECT_TRUE(s.fell);
+  EXPECT_NEAR(s.fall_time_s, 0.13, 1e-9);
+}
+
+TEST(FreeRoot, RotationsOfAFreeMobilizerCannotCarryACoordinate) {
+  std::string text = test::readFile(test::sourcePath("tests/simulation/data/free_box.yaml"));
+  text.replace(text.find("q: 4, type: translational"), 25, "q: 1, type: translational");
+  try {
+    parseModelDescription(text, "free_box_bad.yaml", test::sourcePath("tests/simulation/data"));
+    FAIL() << "a quaternion q accepted as a coordinate";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("free_box_bad.yaml:"), std::string::npos) << m;
+    EXPECT_NE(m.find("coordinates[0].q"), std::string::npos) << m;
+    EXPECT_NE(m.find("quaternion"), std::string::npos) << m;
+  }
+}
+
+}  // namespace
+}  // namespace bioloco
