@@ -99,7 +99,7 @@ std::vector<StiffnessAtInstant> analyzeStiffnessAlongWalk(const GaitSimulation& 
   const auto names = continuousStateNames(sim, s0);
   SimTK::SemiExplicitEuler2Integrator integ(sys);
   integ.setAccuracy(1e-3);
-  integ.setMaximumStepSize(sim.controller().maxStepSize());
+  integ.setMaximumStepSize(std::min(1.0, sim.controllers().maxStepSize()));
   integ.setAllowInterpolation(false);
   SimTK::TimeStepper stepper(sys, integ);
   stepper.initialize(s0);
@@ -109,7 +109,8 @@ std::vector<StiffnessAtInstant> analyzeStiffnessAlongWalk(const GaitSimulation& 
     const SimTK::State& s = integ.getState();
     StiffnessAtInstant r;
     r.time_s = s.getTime();
-    for (int leg = 0; leg < 2; ++leg) r.phase[leg] = static_cast<int>(sim.controller().getPhase(s, leg));
+    if (const GaitPhaseSource* phases = sim.controllers().gaitPhases())
+      for (int leg = 0; leg < 2 && leg < phases->numLegs(); ++leg) r.phase[leg] = static_cast<int>(phases->phase(s, leg));
     r.integrator_steps = integ.getNumStepsTaken();
     r.modes = analyzeStiffness(sys, s, names, options);
     out.push_back(std::move(r));

@@ -43,7 +43,7 @@ std::vector<StiffnessMode> analyzeStiffness(const SimTK::System& system, const S
 /** The modes at one instant of a walk. */
 struct StiffnessAtInstant {
   double time_s = 0;
-  int phase[2] = {0, 0};          ///< GaitPhase of each leg (as int)
+  int phase[2] = {0, 0};          ///< GaitPhase of the first two legs (as int; 0 without a gait state machine)
   long long integrator_steps = 0; ///< steps taken to get there
   std::vector<StiffnessMode> modes;
 };
