@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "../support/TestFiles.h"
+#include "bioloco/control/BodyPush.h"
 #include "bioloco/control/ControllerComposition.h"
 #include "bioloco/control/JointPdServo.h"
 #include "bioloco/core/Units.h"
@@ -164,6 +165,74 @@ TEST(ControllerComposition, BadCompositionsNameFileLineAndKey) {
       walk + "}\n"));
   EXPECT_NE(m.find("d.yaml"), std::string::npos) << m;
   EXPECT_NE(m.find("driven by two components"), std::string::npos) << m;
+}
+
+}  // namespace
+}  // namespace bioloco
+
+namespace bioloco {
+namespace {
+
+TEST(BodyPush, PushesTheTrunkWithTheScheduledForceAndDirection) {
+  const std::string dir = test::freshOutputDir("push");
+  auto composition = [&](const std::string& force) {
+    return "format: bioloco-composition/1\ncomponents:\n"
+           "  - {type: reflex, file: " + src("models/controllers/walk_1.25_default.yaml") + "}\n"
+           "  - type: push\n    body: hat\n    force_N: " + force + "\n    duration_s: 0.4\n"
+           "    pushes: [{start_s: 1.0, direction_deg: 0}, {start_s: 2.0, direction_deg: 180}]\n"
+           "    random: {seed: 7, first_s: 3, last_s: 9, interval_s: [2, 2], directions_deg: [90]}\n"
+           "initial_state: {pelvis_vx_mps: 1.3, joints_deg: {hip_r: 140, hip_l: 178, knee_r: 174, knee_l: 174}}\n";
+  };
+  const std::string comp = writeFile(dir, "push.yaml", composition("100"));
+  const GaitSimulation sim(src("models/gh2010_walker.yaml"), comp);
+  ASSERT_EQ(sim.controllers().size(), 2);
+  const auto& push = dynamic_cast<const BodyPush&>(sim.controllers().component(1));
+  // Explicit pushes and random ones at 3, 5, 7, 9 s (interval exactly 2 s), all sideways.
+  ASSERT_EQ(push.parameters().pushes.size(), 6u);
+  EXPECT_EQ(push.force(0.99), SimTK::Vec3(0));
+  EXPECT_NEAR(push.force(1.0)[0], 100.0, 1e-12);
+  EXPECT_NEAR(push.force(1.39)[0], 100.0, 1e-12);
+  EXPECT_EQ(push.force(1.4), SimTK::Vec3(0));
+  EXPECT_NEAR(push.force(2.2)[0], -100.0, 1e-12);
+  EXPECT_NEAR(push.force(5.1)[2], 100.0, 1e-12);
+  EXPECT_NEAR(push.force(9.39)[2], 100.0, 1e-12);
+  // The push acts on the body: the pushed walker is ahead of the same walker pushed with 0 N once the push ends.
+  const GaitSimulation plain(src("models/gh2010_walker.yaml"), writeFile(dir, "no_push.yaml", composition("0")));
+  SimulationOptions o;
+  o.duration_s = 1.4;
+  o.record_interval_s = 0;
+  const double dx = sim.run(o).distance_m - plain.run(o).distance_m;
+  // A free body would gain ½ (F/M) T² = ½ · 1.25 m/s² · (0.4 s)² = 0.1 m; the walker's legs and reflexes change
+  // that by tens of percent either way, so the test asks for the sign and the order of magnitude.
+  EXPECT_GT(dx, 0.03);
+  EXPECT_LT(dx, 0.2);
+}
+
+TEST(BodyPush, TheSameSeedGivesTheSameScheduleAndABadBodyNamesTheKey) {
+  const std::string dir = test::freshOutputDir("push_bad");
+  const std::string model = src("models/gh2010_walker.yaml");
+  const std::string m = expectInputError(model, writeFile(dir, "p.yaml",
+      "format: bioloco-composition/1\ncomponents:\n  - {type: push, body: torso, force_N: 1, duration_s: 1}\n"));
+  EXPECT_NE(m.find("p.yaml:3:"), std::string::npos) << m;
+  EXPECT_NE(m.find("components[0].body"), std::string::npos) << m;
+  EXPECT_NE(m.find("hat"), std::string::npos) << m;
+  const std::string text = "format: bioloco-composition/1\ncomponents:\n  - type: push\n    body: hat\n"
+                           "    force_N: 50\n    duration_s: 0.4\n"
+                           "    random: {seed: 3, first_s: 1, last_s: 60, interval_s: [1, 3], directions_deg: [0, 180]}\n";
+  const GaitSimulation a(model, writeFile(dir, "a.yaml", text)), b(model, writeFile(dir, "b.yaml", text));
+  const auto& pa = dynamic_cast<const BodyPush&>(a.controllers().component(0)).parameters().pushes;
+  const auto& pb = dynamic_cast<const BodyPush&>(b.controllers().component(0)).parameters().pushes;
+  ASSERT_EQ(pa.size(), pb.size());
+  EXPECT_GT(pa.size(), 15u);  // 59 s at a mean interval of 2 s
+  bool forward = false, backward = false;
+  for (std::size_t i = 0; i < pa.size(); ++i) {
+    EXPECT_EQ(pa[i].start_s, pb[i].start_s);
+    EXPECT_EQ(pa[i].direction_rad, pb[i].direction_rad);
+    if (i) EXPECT_GE(pa[i].start_s - pa[i - 1].start_s, 1.0 - 1e-12);
+    if (i) EXPECT_LE(pa[i].start_s - pa[i - 1].start_s, 3.0 + 1e-12);
+    (pa[i].direction_rad == 0 ? forward : backward) = true;
+  }
+  EXPECT_TRUE(forward && backward);
 }
 
 }  // namespace

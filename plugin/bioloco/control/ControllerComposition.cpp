@@ -5,6 +5,7 @@
 #include <map>
 #include <mutex>
 
+#include "bioloco/control/BodyPush.h"
 #include "bioloco/control/JointPdServo.h"
 #include "bioloco/control/ReflexControllerComponent.h"
 #include "bioloco/io/InputError.h"
@@ -30,6 +31,12 @@ struct Registry {
       fs::path file = entry.getString("file");
       if (file.is_relative()) file = fs::path(baseDir) / file;
       return reflexFactory(loadReflexControllerParameters(file.lexically_normal().string()));
+    };
+    parsers["push"] = [](const YamlNode& entry, const std::string&) {
+      const BodyPushParameters p = parseBodyPushParameters(entry);
+      return ControllerComponentFactory([p](MusculoskeletalModel& model) -> std::unique_ptr<ControllerComponent> {
+        return std::make_unique<BodyPush>(model, p);
+      });
     };
     parsers["joint_pd"] = [](const YamlNode& entry, const std::string&) {
       const JointPdServoParameters p = parseJointPdServoParameters(entry);
@@ -63,6 +70,28 @@ ControllerDescription reflexControllerDescription(const ReflexControllerParamete
   return d;
 }
 
+std::vector<ControllerComponentFactory> parseControllerComponents(const YamlNode& list, const std::string& baseDir) {
+  if (!list.isSequence()) throw list.error("expected a list of components");
+  std::vector<ControllerComponentFactory> out;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const YamlNode entry = list[i];
+    if (!entry.isMap() || !entry.has("type")) throw entry.error("a component needs a 'type:'");
+    const std::string type = entry["type"].asString();
+    ControllerComponentParser parser;
+    std::string known;
+    {
+      Registry& r = registry();
+      std::lock_guard<std::mutex> lock(r.mutex);
+      const auto it = r.parsers.find(type);
+      if (it != r.parsers.end()) parser = it->second;
+      for (const auto& [t, p] : r.parsers) known += (known.empty() ? "" : ", ") + t;
+    }
+    if (!parser) throw entry["type"].error("unknown component type '" + type + "'; known: " + known);
+    out.push_back(parser(entry, baseDir));
+  }
+  return out;
+}
+
 ControllerDescription loadControllerDescription(const std::string& path) {
   const YamlNode root = YamlNode::loadFile(path);
   if (!root.isMap()) throw root.error("expected a controller file (a map with a 'format:' key)");
@@ -78,25 +107,7 @@ ControllerDescription loadControllerDescription(const std::string& path) {
   d.file = path;
   d.name = root.getString("name", fs::path(path).stem().string());
   d.initial_state = loadGaitInitialState(path);
-  const std::string baseDir = fs::path(path).parent_path().string();
-  const YamlNode list = root["components"];
-  if (!list.isSequence()) throw list.error("expected a list of components");
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    const YamlNode entry = list[i];
-    if (!entry.isMap() || !entry.has("type")) throw entry.error("a component needs a 'type:'");
-    const std::string type = entry["type"].asString();
-    ControllerComponentParser parser;
-    std::string known;
-    {
-      Registry& r = registry();
-      std::lock_guard<std::mutex> lock(r.mutex);
-      const auto it = r.parsers.find(type);
-      if (it != r.parsers.end()) parser = it->second;
-      for (const auto& [t, p] : r.parsers) known += (known.empty() ? "" : ", ") + t;
-    }
-    if (!parser) throw entry["type"].error("unknown component type '" + type + "'; known: " + known);
-    d.components.push_back(parser(entry, baseDir));
-  }
+  d.components = parseControllerComponents(root["components"], fs::path(path).parent_path().string());
   return d;
 }
 

@@ -46,6 +46,9 @@ struct ControllerDescription {
   GaitInitialState initial_state;
 };
 
+/** Parses a `components:` list (of a composition or scenario file) into recipes, in order; `base_dir` resolves
+ *  relative paths. InputError with file:line:column:key for unknown types and bad entries. */
+std::vector<ControllerComponentFactory> parseControllerComponents(const YamlNode& list, const std::string& base_dir);
 /** Loads a reflex controller file or a composition file (InputError with file:line:column:key). */
 ControllerDescription loadControllerDescription(const std::string& path);
 /** The description of one reflex controller with the given parameters (the optimizer's samples). */
@@ -56,7 +59,7 @@ ControllerDescription reflexControllerDescription(const ReflexControllerParamete
 using ControllerComponentParser =
     std::function<ControllerComponentFactory(const YamlNode& entry, const std::string& base_dir)>;
 /** Makes `type` available in composition files (thread-safe; replaces an earlier parser of the same type). The
- *  built-in types are `reflex` and `joint_pd`. */
+ *  built-in types are `reflex`, `joint_pd` and `push`. */
 void registerControllerComponentType(const std::string& type, ControllerComponentParser parser);
 
 class ControllerComposition : public ExcitationSource {
