@@ -6,6 +6,7 @@
 
 #include "bioloco/io/InputError.h"
 #include "bioloco/io/YamlNode.h"
+#include "bioloco/simulation/ResultColumns.h"
 
 namespace bioloco {
 
@@ -159,26 +160,28 @@ State GaitSimulation::makeInitialState() const {
 }
 
 std::vector<std::string> GaitSimulation::timeSeriesColumns() const {
-  std::vector<std::string> c = {"time_s", "com_x_m", "com_y_m", "com_vx_mps", "trunk_lean_deg"};
+  // Names from ResultColumns.h; the order is the order of sampleRow().
+  using G = GroundAxis;
+  std::vector<std::string> c = {columns::time(),          columns::comPosition(G::X), columns::comPosition(G::Y),
+                                columns::comPosition(G::Z), columns::comVelocity(G::X), columns::trunkLean(),
+                                columns::rootPosition(G::X), columns::rootPosition(G::Y),
+                                columns::rootPosition(G::Z)};
   for (const auto& n : model_->getCoordinateNames()) {
     const bool rot = model_->isRotational(n);
-    c.push_back(n + (rot ? "_deg" : "_m"));
-    c.push_back(n + (rot ? "_vel_deg_per_s" : "_vel_mps"));
+    c.push_back(columns::coordinate(n, rot));
+    c.push_back(columns::coordinateVelocity(n, rot));
   }
   for (const auto& sfx : legSuffixes_) {
-    for (const char* j : {"hip_flexion", "knee_flexion", "ankle_dorsiflexion"}) c.push_back(std::string(j) + sfx + "_deg");
-    for (const char* j : {"hip", "knee", "ankle"}) {
-      c.push_back(std::string(j) + sfx + "_muscle_torque_Nm");
-      c.push_back(std::string(j) + sfx + "_limit_torque_Nm");
+    for (const LegJoint j : kLegJoints) c.push_back(columns::clinicalAngle(j, sfx));
+    for (const LegJoint j : kLegJoints) {
+      c.push_back(columns::muscleTorque(j, sfx));
+      c.push_back(columns::limitTorque(j, sfx));
     }
-    c.push_back("grf" + sfx + "_x_N");
-    c.push_back("grf" + sfx + "_y_N");
-    c.push_back("phase" + sfx);
+    for (const G a : kGroundAxes) c.push_back(columns::grf(sfx, a));
+    c.push_back(columns::phase(sfx));
   }
-  for (const auto& m : model_->getMuscles()) {
-    const std::string& n = m.getParameters().name;
-    for (const char* q : {"_u", "_a", "_F_N", "_lCE_norm", "_vCE_mps", "_metabolic_W"}) c.push_back(n + q);
-  }
+  for (const auto& m : model_->getMuscles())
+    for (const MuscleQuantity q : kMuscleQuantities) c.push_back(columns::muscle(m.getParameters().name, q));
   return c;
 }
 
@@ -199,7 +202,14 @@ std::vector<double> GaitSimulation::sampleRow(const State& s) const {
   const auto& matter = model_->getMatter();
   std::vector<double> r;
   const SimTK::Vec3 com = model_->getCenterOfMass(s), v = model_->getCenterOfMassVelocity(s);
-  r.insert(r.end(), {s.getTime(), com[0], com[1], v[0], controller_->getTrunkLean(s) / kRadPerDeg});
+  r.insert(r.end(), {s.getTime(), com[0], com[1], com[2], v[0], controller_->getTrunkLean(s) / kRadPerDeg});
+  SimTK::Vec3 root(0);  // the root body: the first body on Ground
+  for (const auto& b : model_->getDescription().bodies)
+    if (b.parent == "ground") {
+      root = model_->getBody(b.name).getBodyOriginLocation(s);
+      break;
+    }
+  r.insert(r.end(), {root[0], root[1], root[2]});
   for (const auto& n : model_->getCoordinateNames()) {
     const bool rot = model_->isRotational(n);
     const auto& c = model_->getCoordinate(n);
@@ -224,8 +234,7 @@ std::vector<double> GaitSimulation::sampleRow(const State& s) const {
     }
     const SimTK::MobilizedBodyIndex foot = model_->getCoordinate(L.joints.at("ankle")).mobilizedBodyIndex();
     const SimTK::Vec3 grf = model_->getContact().getBodyForce(s, foot);
-    r.push_back(grf[0]);
-    r.push_back(grf[1]);
+    r.insert(r.end(), {grf[0], grf[1], grf[2]});
     r.push_back(static_cast<double>(controller_->getPhase(s, leg)));
   }
   for (const auto& m : model_->getMuscles()) {
