@@ -26,6 +26,9 @@ a = ap.parse_args()
 rows = list(csv.DictReader(open(os.path.join(a.result, "timeseries.csv"))))
 cols = {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
 t = cols["time_s"]
+# Touch-downs: phase_r entering stance (0/1 after 2/3). The reference definition of bioloco's heel strikes is the
+# C++ function heelStrikesFromPhase (and heelStrikesFromGrf for the vertical GRF) in
+# plugin/bioloco/simulation/HeelStrikes.h, which the validation report and the renderer use.
 stance = np.isin(cols["phase_r"], (0, 1))
 strikes = [i for i in range(1, len(t)) if stance[i] and not stance[i - 1] and t[i] >= a.skip]
 cycles = list(zip(strikes[:-1], strikes[1:]))

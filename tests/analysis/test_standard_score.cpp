@@ -218,5 +218,31 @@ TEST(ValidationReport, ImagesWhenADisplayIsAvailable) {
 #endif
 }
 
+TEST(ValidationReport, BatchListsResultsThatCannotBeScored) {
+  ValidationOptions o;
+  o.plots = false;
+  const fs::path base = freshSyntheticResult("bioloco_validate_batch", &o);
+  fs::create_directories(base / "empty");  // no summary.yaml, no timeseries.csv
+  const std::vector<std::string> dirs = {(base / "synth").string(), (base / "empty").string()};
+  ValidationBatch b = validateResults(dirs, o);
+  ASSERT_EQ(b.results.size(), 1u);
+  ASSERT_EQ(b.skipped.size(), 1u);
+  EXPECT_EQ(b.skipped[0].dir, dirs[1]);
+  EXPECT_NE(b.skipped[0].reason.find("summary.yaml: not found"), std::string::npos) << b.skipped[0].reason;
+  writeValidationReport(b.results, o, (base / "report").string(), b.skipped);
+  const std::string md = slurp(base / "report" / "table.md"), html = slurp(base / "report" / "report.html");
+  EXPECT_NE(md.find("\n## Not scored\n\n| result | reason |\n|---|---|\n| " + dirs[1] + " | "), std::string::npos) << md;
+  EXPECT_NE(html.find("<h2>Not scored</h2>"), std::string::npos);
+  // A single folder's error is thrown; so is the first when none can be scored.
+  EXPECT_THROW(validateResults({dirs[1]}, o), InputError);
+  EXPECT_THROW(validateResults({dirs[1], dirs[1]}, o), InputError);
+  // With --mass the model is not needed: a summary without model: scores.
+  std::ofstream(base / "synth" / "summary.yaml") << "status: ok\nmean_speed_mps: 1.3\n";
+  o.mass_kg = 70;
+  EXPECT_NEAR(validateResult(dirs[0], o).mass_kg, 70.0, 0);
+  o.mass_kg = 0;
+  EXPECT_THROW(validateResult(dirs[0], o), InputError);
+}
+
 }  // namespace
 }  // namespace bioloco

@@ -11,7 +11,7 @@
 
 #include "bioloco/export/GaitCycle.h"
 #include "bioloco/export/GaitPoser.h"
-#include "bioloco/export/GaitResult.h"
+#include "bioloco/simulation/GaitResult.h"
 #include "bioloco/export/MuscleAnchors.h"
 #include "bioloco/export/OpenSimExport.h"
 #include "bioloco/export/VtpSeriesExport.h"
@@ -190,13 +190,16 @@ TEST(ResultTouchDowns, FromVerticalGrf) {
     const int phase = i % 100;   // 0.01 s steps: strikes at 0.2, 1.2, 2.2 s
     r.table.addRow({i * 0.01, phase >= 20 && phase < 80 ? 700.0 : 0.0});
   }
+  // One detector (simulation/HeelStrikes.h): the 20 N crossing is interpolated between the samples at
+  // 0.19 s (0 N) and 0.20 s (700 N), as for the gait cycles of the validation report.
+  const double late = 0.01 * 20.0 / 700.0 - 0.01;
   const auto td = findTouchDowns(r, 0);
   ASSERT_EQ(td.size(), 3u);
-  EXPECT_NEAR(td[0], 0.2, 1e-9);
-  EXPECT_NEAR(td[2], 2.2, 1e-9);
+  EXPECT_NEAR(td[0], 0.2 + late, 1e-9);
+  EXPECT_NEAR(td[2], 2.2 + late, 1e-9);
   const auto c = lastGaitCycle(r, 0);
-  EXPECT_NEAR(c.first, 1.2, 1e-9);
-  EXPECT_NEAR(c.second, 2.2, 1e-9);
+  EXPECT_NEAR(c.first, 1.2 + late, 1e-9);
+  EXPECT_NEAR(c.second, 2.2 + late, 1e-9);
   EXPECT_TRUE(findTouchDowns(r, 1).empty());  // no grf_l column
 }
 

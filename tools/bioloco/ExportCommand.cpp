@@ -3,7 +3,7 @@
 #include <string>
 
 #include "CommandLine.h"
-#include "bioloco/export/GaitResult.h"
+#include "bioloco/simulation/GaitResult.h"
 #include "bioloco/export/OpenSimExport.h"
 #include "bioloco/export/VtpSeriesExport.h"
 

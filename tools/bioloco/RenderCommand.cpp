@@ -3,7 +3,7 @@
 #include <string>
 
 #include "CommandLine.h"
-#include "bioloco/export/GaitResult.h"
+#include "bioloco/simulation/GaitResult.h"
 #ifdef BIOLOCO_WITH_VTK
 #include "bioloco/render/GaitRendering.h"
 #endif

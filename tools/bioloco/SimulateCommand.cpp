@@ -1,10 +1,8 @@
 // bioloco simulate MODEL.yaml --controller CONTROLLER.yaml --duration T --out DIR [options]
 #include <cstdio>
-#include <filesystem>
-#include <sstream>
 
 #include "CommandLine.h"
-#include "bioloco/io/AtomicFile.h"
+#include "bioloco/simulation/GaitResult.h"
 #include "bioloco/simulation/GaitSimulation.h"
 
 namespace bioloco::cli {
@@ -25,46 +23,6 @@ const char* kHelp =
     "ground reaction forces, gait phase, per MTU u, a, F, lCE/lopt, vCE, metabolic rate) and, last,\n"
     "DIR/summary.yaml. Exit status: 0 ran (fallen or not), 1 unstable (NaN or integrator failure), 2 bad input.\n";
 
-/** A YAML double-quoted scalar. */
-std::string quoted(const std::string& text) {
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"' || c == '\\') out += '\\', out += c;
-    else if (c == '\n') out += "\\n";
-    else out += c;
-  }
-  return out + "\"";
-}
-
-std::string yamlSummary(const SimulationSummary& s, const std::string& model, const std::string& controller,
-                        const SimulationOptions& o) {
-  std::ostringstream y;
-  y.precision(10);
-  y << "# bioloco simulate summary (written last: its presence means the run finished)\n"
-    << "model: " << quoted(model) << "\ncontroller: " << quoted(controller) << "\n"
-    << "integrator: " << toString(o.integrator) << "\naccuracy: " << o.accuracy << "\n"
-    << "fixed_step_s: " << o.fixed_step_s << "\n"
-    << "status: " << s.status << "\n"
-    << "reason: " << quoted(s.reason) << "\n"
-    << "fell: " << (s.fell ? "true" : "false") << "\n"
-    << "fall_time_s: " << s.fall_time_s << "\n"
-    << "simulated_time_s: " << s.simulated_time_s << "\n"
-    << "distance_m: " << s.distance_m << "\n"
-    << "mean_speed_mps: " << s.mean_speed_mps << "\n"
-    << "steps: " << s.steps << "\n"
-    << "stride_time_s: " << s.stride_time_s << "\n"
-    << "metabolic_energy_J: " << s.metabolic_energy_J << "\n"
-    << "basal_energy_J: " << s.basal_energy_J << "\n"
-    << "mean_metabolic_rate_W: " << s.mean_metabolic_rate_W << "\n"
-    << "cost_of_transport_J_per_kg_m: " << s.cost_of_transport_J_per_kg_m << "\n"
-    << "limit_torque_squared_mean_N2m2: " << s.limit_torque_squared_mean << "\n"
-    << "wall_time_s: " << s.wall_time_s << "\n"
-    << "real_time_factor: " << s.real_time_factor << "\n"
-    << "integrator_steps: " << s.integrator_steps << "\n"
-    << "integrator_steps_attempted: " << s.integrator_steps_attempted << "\n"
-    << "realizations: " << s.realizations << "\n";
-  return y.str();
-}
 }  // namespace
 
 int runSimulate(int argc, char** argv) {
@@ -93,8 +51,7 @@ int runSimulate(int argc, char** argv) {
   if (!(o.accuracy > 0) || !(o.fixed_step_s > 0) || o.record_interval_s < 0)
     throw InputError("--accuracy and --fixed-step must be > 0, --record-interval ≥ 0");
 
-  std::filesystem::create_directories(out);
-  std::filesystem::remove(out + "/summary.yaml");  // a stale summary must not vouch for this run
+  prepareResultFolder(out);  // a stale summary must not vouch for this run
   char setting[64];
   if (isFixedStep(o.integrator)) std::snprintf(setting, sizeof setting, "step %.4g s = 1/%.0f s", o.fixed_step_s, 1 / o.fixed_step_s);
   else std::snprintf(setting, sizeof setting, "accuracy %g", o.accuracy);
@@ -102,8 +59,7 @@ int runSimulate(int argc, char** argv) {
                toString(o.integrator).c_str(), setting);
   CsvTable ts(sim.timeSeriesColumns());
   const SimulationSummary s = sim.run(o, o.record_interval_s > 0 ? &ts : nullptr);
-  if (o.record_interval_s > 0) ts.write(out + "/timeseries.csv");
-  writeFileAtomically(out + "/summary.yaml", yamlSummary(s, model, controller, o));
+  writeResultFolder(out, o.record_interval_s > 0 ? &ts : nullptr, makeResultSummary(s, model, controller, o));
   std::fprintf(stderr,
                "[simulate] %s: %.2f s simulated, %.2f m at %.3f m/s, %d steps, CoT %.2f J/(kg m), %.1fx real time "
                "(%.2f s wall)%s%s\n",

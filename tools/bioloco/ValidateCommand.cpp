@@ -2,11 +2,7 @@
 #include <cstdio>
 
 #include "CommandLine.h"
-#include "bioloco/io/AtomicFile.h"
 #include "bioloco/analysis/ValidationReport.h"
-
-#include <fstream>
-#include <sstream>
 
 namespace bioloco::cli {
 
@@ -71,28 +67,11 @@ int runValidate(int argc, char** argv) {
   if (o.mass_kg < 0) throw InputError("--mass must be > 0");
   o.plots = !cl.has("--no-plots");
 
-  // A batch goes on past results that cannot be scored (no complete cycle, e.g. an early fall); they are listed
-  // in the report. Only when none can be scored is it an error.
-  std::vector<ResultValidation> results;
-  std::vector<std::pair<std::string, std::string>> skipped;
-  for (const auto& dir : cl.positional()) {
-    try {
-      results.push_back(validateResult(dir, o));
-    } catch (const std::exception& e) {
-      if (cl.positional().size() == 1) throw;
-      skipped.emplace_back(dir, e.what());
-      std::fprintf(stderr, "[validate] warning: %s not scored: %s\n", dir.c_str(), e.what());
-    }
-  }
-  if (results.empty()) throw InputError("none of the result folders could be scored: " + skipped.front().second);
-  const ReportOutput ro = writeValidationReport(results, o, out);
-  if (!skipped.empty()) {
-    std::ifstream in(out + "/table.md");
-    std::stringstream md;
-    md << in.rdbuf() << "\n## Not scored\n\n| result | reason |\n|---|---|\n";
-    for (const auto& [dir, why] : skipped) md << "| " << dir << " | " << why << " |\n";
-    writeFileAtomically(out + "/table.md", md.str());
-  }
+  ValidationBatch batch = validateResults(cl.positional(), o);
+  for (const auto& k : batch.skipped)
+    std::fprintf(stderr, "[validate] warning: %s not scored: %s\n", k.dir.c_str(), k.reason.c_str());
+  std::vector<ResultValidation>& results = batch.results;
+  const ReportOutput ro = writeValidationReport(results, o, out, batch.skipped);
   for (const auto& w : ro.warnings) std::fprintf(stderr, "[validate] warning: %s\n", w.c_str());
   for (const auto& r : results)
     std::fprintf(stderr,

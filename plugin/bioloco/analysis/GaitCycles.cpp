@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "bioloco/io/InputError.h"
+#include "bioloco/simulation/ResultColumns.h"
 
 namespace bioloco {
 
@@ -20,30 +21,15 @@ std::vector<double> resampleCycle(const std::vector<double>& t, const std::vecto
 }
 
 GaitCycles::GaitCycles(const CsvTable& ts, const GaitCycleOptions& o) : ts_(ts), o_(o) {
-  time_ = columnValues("time_s");
+  time_ = columnValues(columns::time());
   if (time_.size() < 3) throw InputError("time series has fewer than 3 samples");
   for (std::size_t i = 1; i < time_.size(); ++i)
     if (!(time_[i] > time_[i - 1])) throw InputError("time series: time_s does not increase at row " + std::to_string(i + 2));
-  std::vector<double> all;
-  if (o.source == StrikeSource::Phase) {
-    const std::vector<double> phase = columnValues("phase" + o.leg_suffix);
-    auto stance = [&](std::size_t i) { return phase[i] == 0.0 || phase[i] == 1.0; };
-    for (std::size_t i = 1; i < phase.size(); ++i)
-      if (stance(i) && !stance(i - 1)) all.push_back(time_[i]);
-  } else {
-    const std::vector<double> f = columnValues("grf" + o.leg_suffix + "_y_N");
-    double unloaded_since = f[0] < o.grf_threshold_N ? time_[0] : NAN;
-    for (std::size_t i = 1; i < f.size(); ++i) {
-      if (f[i] < o.grf_threshold_N) {
-        if (!(f[i - 1] < o.grf_threshold_N)) unloaded_since = time_[i];
-        continue;
-      }
-      if (f[i - 1] < o.grf_threshold_N) {  // rising through the threshold between i-1 and i
-        const double tc = time_[i - 1] + (o.grf_threshold_N - f[i - 1]) / (f[i] - f[i - 1]) * (time_[i] - time_[i - 1]);
-        if (std::isfinite(unloaded_since) && tc - unloaded_since >= o.min_unloaded_s) all.push_back(tc);
-      }
-    }
-  }
+  HeelStrikeOptions strikes;
+  strikes.source = o.source;
+  strikes.grf_threshold_N = o.grf_threshold_N;
+  strikes.min_unloaded_s = o.min_unloaded_s;
+  const std::vector<double> all = findHeelStrikes(ts, o.leg_suffix, strikes);
   for (double s : all)
     if (s >= o.transient_s) strikes_.push_back(s);
   std::vector<double> d;
@@ -103,7 +89,8 @@ CycleCurve GaitCycles::average(const std::vector<double>& values) const {
 }
 
 double GaitCycles::flightFraction() const {
-  const std::vector<double> r = columnValues("grf_r_y_N"), l = columnValues("grf_l_y_N");
+  const std::vector<double> r = columnValues(columns::grf("_r", GroundAxis::Y));
+  const std::vector<double> l = columnValues(columns::grf("_l", GroundAxis::Y));
   int n = 0, flight = 0;
   for (std::size_t i = 0; i < time_.size(); ++i) {
     if (time_[i] < o_.transient_s) continue;

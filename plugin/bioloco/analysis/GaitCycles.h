@@ -3,10 +3,11 @@
  * Gait cycles of a `bioloco simulate` time series (timeseries.csv): right foot strikes, cycles from one strike to
  * the next time-normalized to 101 points (0, 1, ..., 100 % of the cycle), and the mean and SD across cycles.
  *
- * Strikes come either from the vertical GRF of the leg (default; `grf_r_y_N` rising through `grf_threshold_N`,
- * time linearly interpolated between samples, the foot unloaded for at least `min_unloaded_s` before; this is
- * the force-plate definition of the human data) or from the controller's phase (`phase_r` entering stance,
- * i.e. 0/1 after 2/3, at the first stance sample; it lags contact by the 10 ms sensor delay).
+ * Strikes come from simulation/HeelStrikes.h, either from the vertical GRF of the leg (default; `grf_r_y_N`
+ * rising through `grf_threshold_N`, time linearly interpolated between samples, the foot unloaded for at least
+ * `min_unloaded_s` before; this is the force-plate definition of the human data) or from the controller's phase
+ * (`phase_r` entering stance, i.e. 0/1 after 2/3, at the first stance sample; it lags contact by the 10 ms
+ * sensor delay).
  * Cycles starting before `transient_s` are dropped, and so are cycles whose duration is outside
  * [0.5, 1.5] × the median cycle (stumbles). Values are resampled by linear interpolation in time.
  */
@@ -14,16 +15,15 @@
 #include <vector>
 
 #include "bioloco/io/CsvTable.h"
+#include "bioloco/simulation/HeelStrikes.h"
 
 namespace bioloco {
 
 constexpr int kCyclePoints = 101;  ///< 0..100 % of the gait cycle, 1 % apart
 
-enum class StrikeSource { Grf, Phase };
-
 struct GaitCycleOptions {
   double transient_s = 5.0;        ///< cycles that start earlier are dropped (s)
-  StrikeSource source = StrikeSource::Grf;
+  StrikeSource source = StrikeSource::Grf;  ///< StrikeSource: simulation/HeelStrikes.h
   std::string leg_suffix = "_r";   ///< column suffix of the leg whose strikes define the cycle
   double grf_threshold_N = 20.0;   ///< GRF strikes: vertical GRF threshold (N; Hamner 2013's 20 N)
   double min_unloaded_s = 0.1;     ///< GRF strikes: time below the threshold before a strike counts (s)

@@ -11,8 +11,8 @@
 #include "bioloco/io/AtomicFile.h"
 #include "bioloco/io/CsvTable.h"
 #include "bioloco/io/InputError.h"
-#include "bioloco/io/YamlNode.h"
-#include "bioloco/model/ModelDescription.h"
+#include "bioloco/simulation/GaitResult.h"
+#include "bioloco/simulation/ResultColumns.h"
 #ifdef BIOLOCO_WITH_VTK
 #include "bioloco/render/GaitCyclePlot.h"
 #endif
@@ -22,7 +22,6 @@ namespace bioloco {
 namespace fs = std::filesystem;
 
 namespace {
-const char* kAngleCols[3] = {"hip_flexion", "knee_flexion", "ankle_dorsiflexion"};
 const char* kAngleTitle[3] = {"hip flexion", "knee flexion", "ankle dorsiflexion"};
 const char* kMomentTitle[3] = {"hip extension moment", "knee extension moment", "ankle plantarflexion moment"};
 
@@ -141,25 +140,16 @@ ResultValidation validateResult(const std::string& dir, const ValidationOptions&
   r.dir = dir;
   fs::path p(dir);
   r.name = (p.filename().empty() ? p.parent_path() : p).filename().string();
-  const std::string summary = (p / "summary.yaml").string(), series = (p / "timeseries.csv").string();
-  if (!fs::is_regular_file(summary)) throw InputError(summary + ": not found (is " + dir + " a finished `bioloco simulate` result?)");
-  if (!fs::is_regular_file(series)) throw InputError(series + ": not found (simulate with --record-interval > 0)");
-  const YamlNode y = YamlNode::loadFile(summary);
-  r.mean_speed_mps = y.getDouble("mean_speed_mps");
-  r.status = y.getString("status", "");
-  r.model = y.getString("model", "");
-  if (o.mass_kg > 0) {
-    r.mass_kg = o.mass_kg;
-  } else {
-    if (r.model.empty()) throw InputError(summary + ": no 'model:' to take the body mass from; pass --mass KG");
-    try {
-      r.mass_kg = loadModelDescription(r.model).totalMass();
-    } catch (const std::exception& e) {
-      throw InputError(summary + ": cannot load model '" + r.model + "' for the body mass (" + e.what() +
-                       "); run from the folder simulate ran in, or pass --mass KG");
-    }
-  }
-  const CsvTable ts = CsvTable::read(series);
+  GaitResultOptions load;
+  load.load_model = !(o.mass_kg > 0);  // the body mass comes from the model unless given
+  load.required_summary_keys = {"mean_speed_mps"};
+  load.model_hint = "run from the folder simulate ran in, or pass --mass KG";
+  const GaitResult result = loadGaitResult(dir, load);
+  r.mean_speed_mps = result.summary.run.mean_speed_mps;
+  r.status = result.summary.has("status") ? result.summary.run.status : "";
+  r.model = result.summary.model;
+  r.mass_kg = o.mass_kg > 0 ? o.mass_kg : result.model.totalMass();
+  const CsvTable& ts = result.table;
   const GaitCycles cyc(ts, o.cycles);
   r.cycles = cyc.count();
   r.dropped_cycles = cyc.droppedCycles();
@@ -169,10 +159,11 @@ ResultValidation validateResult(const std::string& dir, const ValidationOptions&
   const std::string& s = o.cycles.leg_suffix;
   SimulatedCurves sim;
   for (int j = 0; j < 3; ++j) {
-    r.angle_deg[j] = cyc.average(std::string(kAngleCols[j]) + s + "_deg");
-    std::vector<double> m = cyc.columnValues(std::string(jointName(j)) + s + "_muscle_torque_Nm");
+    const LegJoint joint = kLegJoints[j];  // kHip, kKnee, kAnkle
+    r.angle_deg[j] = cyc.average(columns::clinicalAngle(joint, s));
+    std::vector<double> m = cyc.columnValues(columns::muscleTorque(joint, s));
     if (o.net_moments) {
-      const std::vector<double> l = cyc.columnValues(std::string(jointName(j)) + s + "_limit_torque_Nm");
+      const std::vector<double> l = cyc.columnValues(columns::limitTorque(joint, s));
       for (std::size_t i = 0; i < m.size(); ++i) m[i] += l[i];
     }
     for (double& x : m) x /= r.mass_kg;
@@ -180,17 +171,35 @@ ResultValidation validateResult(const std::string& dir, const ValidationOptions&
     sim.angle_deg[j] = r.angle_deg[j].mean;
     sim.moment_Nm_per_kg[j] = r.moment_Nm_per_kg[j].mean;
   }
-  const std::string suffix_a = s + "_a";
-  for (const auto& c : ts.columns())
-    if (c.size() > suffix_a.size() && c.compare(c.size() - suffix_a.size(), suffix_a.size(), suffix_a) == 0)
-      r.activations.emplace_back(c.substr(0, c.size() - suffix_a.size()), cyc.average(c));
+  for (const auto& c : ts.columns()) {
+    std::string mtu;
+    if (columns::parseMuscleColumn(c, MuscleQuantity::Activation, &mtu) && mtu.size() > s.size() &&
+        mtu.compare(mtu.size() - s.size(), s.size(), s) == 0)
+      r.activations.emplace_back(mtu.substr(0, mtu.size() - s.size()), cyc.average(c));
+  }
   r.reference = selectHumanReference(o.reference, o.reference_dir.empty() ? defaultReferenceDir() : o.reference_dir,
                                      r.mean_speed_mps, r.gait);
   r.scores = scoreGait(sim, r.reference, o.score);
   return r;
 }
 
-ReportOutput writeValidationReport(std::vector<ResultValidation>& rs, const ValidationOptions& o, const std::string& out) {
+ValidationBatch validateResults(const std::vector<std::string>& dirs, const ValidationOptions& o) {
+  ValidationBatch b;
+  for (const auto& dir : dirs) {
+    try {
+      b.results.push_back(validateResult(dir, o));
+    } catch (const std::exception& e) {
+      if (dirs.size() == 1) throw;
+      b.skipped.push_back({dir, e.what()});
+    }
+  }
+  if (b.results.empty() && !b.skipped.empty())
+    throw InputError("none of the result folders could be scored: " + b.skipped.front().reason);
+  return b;
+}
+
+ReportOutput writeValidationReport(std::vector<ResultValidation>& rs, const ValidationOptions& o, const std::string& out,
+                                   const std::vector<SkippedResult>& skipped) {
   ReportOutput ro;
   fs::create_directories(out);
   std::map<std::string, int> seen;
@@ -267,6 +276,10 @@ ReportOutput writeValidationReport(std::vector<ResultValidation>& rs, const Vali
   std::map<std::string, std::string> refs;
   for (const auto& r : rs) refs[r.reference.name] = r.reference.path;
   for (const auto& [n, p] : refs) md << "- " << n << ": `" << p << "` (sources: validation/data/README.md)\n";
+  if (!skipped.empty()) {
+    md << "\n## Not scored\n\n| result | reason |\n|---|---|\n";
+    for (const auto& k : skipped) md << "| " << k.dir << " | " << k.reason << " |\n";
+  }
   put("table.md", md.str());
 
   // table.csv
@@ -312,6 +325,11 @@ ReportOutput writeValidationReport(std::vector<ResultValidation>& rs, const Vali
       for (const auto& c : row) h << "<td>" << htmlEscape(c) << "</td>";
       h << "</tr>\n";
     }
+    h << "</table>\n";
+  }
+  if (!skipped.empty()) {
+    h << "<h2>Not scored</h2>\n<table><tr><th>result</th><th>reason</th></tr>\n";
+    for (const auto& k : skipped) h << "<tr><td>" << htmlEscape(k.dir) << "</td><td>" << htmlEscape(k.reason) << "</td></tr>\n";
     h << "</table>\n";
   }
   for (const auto& w : ro.warnings) h << "<p><b>warning:</b> " << htmlEscape(w) << "</p>\n";

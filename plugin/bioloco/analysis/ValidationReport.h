@@ -12,7 +12,8 @@
  * mass, i.e. the net internal joint moment that inverse dynamics gives for a human (the soft limits stand for
  * ligaments and other passive structures), or the muscle torque only (`net_moments = false`); both columns are
  * + for hip extension, knee extension, ankle plantarflexion. Body mass: `mass_kg`, else the total mass of the
- * model file named in summary.yaml (`model:`, resolved against the working directory).
+ * model file named in summary.yaml (`model:`, resolved as loadGaitResult does: the working directory, then the
+ * result folder and its parents).
  */
 #include <array>
 #include <string>
@@ -48,16 +49,32 @@ struct ResultValidation {
   GaitScores scores;
 };
 
-/** Reads and scores one result folder; throws InputError on missing files or columns, or no cycle. */
+/** Reads (simulation/GaitResult.h) and scores one result folder; throws InputError on missing files, keys or
+ *  columns, or no cycle. */
 ResultValidation validateResult(const std::string& dir, const ValidationOptions& options);
+
+/** A result folder that could not be scored, and why (the error message). */
+struct SkippedResult {
+  std::string dir, reason;
+};
+/** The scored results of a batch and those skipped. */
+struct ValidationBatch {
+  std::vector<ResultValidation> results;
+  std::vector<SkippedResult> skipped;
+};
+/** Scores every folder. A batch goes on past results that cannot be scored (no complete cycle, e.g. an early
+ *  fall; any error) and lists them in `skipped`; a single folder's error, or the first error when none can be
+ *  scored, is thrown (InputError). */
+ValidationBatch validateResults(const std::vector<std::string>& dirs, const ValidationOptions& options);
 
 struct ReportOutput {
   std::vector<std::string> files;     ///< paths written
   std::vector<std::string> warnings;  ///< e.g. no display: plots skipped
 };
 
-/** Writes the report of `results` (names made unique) into `out_dir` (created). */
+/** Writes the report of `results` (names made unique) into `out_dir` (created); the `skipped` folders are
+ *  listed, with their reasons, in a "Not scored" section of table.md and report.html. */
 ReportOutput writeValidationReport(std::vector<ResultValidation>& results, const ValidationOptions& options,
-                                   const std::string& out_dir);
+                                   const std::string& out_dir, const std::vector<SkippedResult>& skipped = {});
 
 }  // namespace bioloco

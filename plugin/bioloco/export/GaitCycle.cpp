@@ -2,28 +2,17 @@
 
 #include <algorithm>
 
+#include "bioloco/simulation/HeelStrikes.h"
+
 namespace bioloco {
 
 std::vector<double> findTouchDowns(const GaitResult& result, int leg, double threshold_N, double min_swing_s) {
-  std::vector<double> out;
-  if (leg < 0 || leg >= int(result.model.legs.size())) return out;
-  const auto& cols = result.table.columns();
-  const auto it = std::find(cols.begin(), cols.end(), "grf" + result.model.legs[leg].suffix + "_y_N");
-  if (it == cols.end()) return out;
-  const std::size_t c = std::size_t(it - cols.begin());
-  double below_since = -1e300;
-  bool loaded = true;  // a touch-down needs a preceding swing
-  for (std::size_t r = 0; r < result.table.rows(); ++r) {
-    const double t = result.table.at(r, 0), f = result.table.at(r, c);
-    if (f < threshold_N) {
-      if (loaded) below_since = t;
-      loaded = false;
-    } else if (!loaded) {
-      if (t - below_since >= min_swing_s) out.push_back(t);
-      loaded = true;
-    }
-  }
-  return out;
+  if (leg < 0 || leg >= int(result.model.legs.size())) return {};
+  const long c = result.findColumn(columns::grf(result.model.legs[leg].suffix, GroundAxis::Y));
+  if (c < 0) return {};
+  std::vector<double> t(result.table.rows()), f(result.table.rows());
+  for (std::size_t r = 0; r < t.size(); ++r) t[r] = result.table.at(r, 0), f[r] = result.table.at(r, std::size_t(c));
+  return heelStrikesFromGrf(t, f, threshold_N, min_swing_s);
 }
 
 std::pair<double, double> lastGaitCycle(const GaitResult& result, int leg, double fallback_s) {

@@ -1,14 +1,15 @@
 #pragma once
-/** @file Finding a gait cycle in a recorded result, from the heel strikes of one leg. */
+/** @file Finding a gait cycle in a recorded result, from the heel strikes of one leg (simulation/HeelStrikes.h). */
 #include <utility>
 #include <vector>
 
-#include "bioloco/export/GaitResult.h"
+#include "bioloco/simulation/GaitResult.h"
 
 namespace bioloco {
 
-/** Times (s) where leg `leg`'s vertical GRF (column grf{suffix}_y_N) rises through `threshold_N` after at least
- *  `min_swing_s` below it: touch-downs. Empty when the column is absent. */
+/** Touch-downs (s) of leg `leg` (index into the model's legs): its vertical GRF (column grf{suffix}_y_N) rising
+ *  through `threshold_N` after at least `min_swing_s` below it, the time linearly interpolated
+ *  (heelStrikesFromGrf). Empty when the leg or the column is absent. */
 std::vector<double> findTouchDowns(const GaitResult& result, int leg, double threshold_N = 20.0,
                                    double min_swing_s = 0.1);
 

@@ -15,7 +15,7 @@
 
 #include <Simbody.h>
 
-#include "bioloco/export/GaitResult.h"
+#include "bioloco/simulation/GaitResult.h"
 #include "bioloco/export/MuscleAnchors.h"
 #include "bioloco/model/MusculoskeletalModel.h"
 

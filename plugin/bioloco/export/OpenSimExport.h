@@ -16,7 +16,7 @@
  */
 #include <string>
 
-#include "bioloco/export/GaitResult.h"
+#include "bioloco/simulation/GaitResult.h"
 
 namespace bioloco {
 

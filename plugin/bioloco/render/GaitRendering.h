@@ -8,7 +8,7 @@
  */
 #include <string>
 
-#include "bioloco/export/GaitResult.h"
+#include "bioloco/simulation/GaitResult.h"
 #include "bioloco/render/GaitScene.h"
 
 namespace bioloco {

@@ -1,0 +1,168 @@
+#include "bioloco/simulation/ResultSummary.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "bioloco/io/AtomicFile.h"
+#include "bioloco/io/InputError.h"
+#include "bioloco/io/YamlNode.h"
+
+namespace bioloco {
+
+namespace {
+
+/** A YAML double-quoted scalar. */
+std::string quoted(const std::string& text) {
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '"' || c == '\\') out += '\\', out += c;
+    else if (c == '\n') out += "\\n";
+    else out += c;
+  }
+  return out + "\"";
+}
+
+/** A number as the writer prints it (ostream, 10 digits; "nan" and "inf" included). */
+double number(const YamlNode& node) {
+  const std::string s = node.asString();
+  char* end = nullptr;
+  const double x = std::strtod(s.c_str(), &end);
+  if (s.empty() || end != s.c_str() + s.size()) throw node.error("expected a number, got '" + s + "'");
+  return x;
+}
+
+long long count(const YamlNode& node) {
+  const std::string s = node.asString();
+  char* end = nullptr;
+  const long long n = std::strtoll(s.c_str(), &end, 10);
+  if (s.empty() || end != s.c_str() + s.size() || n < 0)
+    throw node.error("expected a count (integer >= 0), got '" + s + "'");
+  return n;
+}
+
+}  // namespace
+
+bool ResultSummary::has(const std::string& key) const { return std::find(keys.begin(), keys.end(), key) != keys.end(); }
+
+const std::vector<std::string>& summaryYamlKeys() {
+  static const std::vector<std::string> keys = {
+      "model", "controller", "integrator", "accuracy", "fixed_step_s", "status", "reason", "fell", "fall_time_s",
+      "simulated_time_s", "distance_m", "mean_speed_mps", "steps", "stride_time_s", "metabolic_energy_J",
+      "basal_energy_J", "mean_metabolic_rate_W", "cost_of_transport_J_per_kg_m", "limit_torque_squared_mean_N2m2",
+      "wall_time_s", "real_time_factor", "integrator_steps", "integrator_steps_attempted", "realizations"};
+  return keys;
+}
+
+ResultSummary makeResultSummary(const SimulationSummary& run, const std::string& model,
+                                const std::string& controller, const SimulationOptions& o) {
+  ResultSummary r;
+  r.model = model;
+  r.controller = controller;
+  r.integrator = o.integrator;
+  r.accuracy = o.accuracy;
+  r.fixed_step_s = o.fixed_step_s;
+  r.run = run;
+  r.keys = summaryYamlKeys();
+  return r;
+}
+
+std::string summaryYamlText(const ResultSummary& r) {
+  const SimulationSummary& s = r.run;
+  std::ostringstream y;
+  y.precision(10);
+  y << "# bioloco simulate summary (written last: its presence means the run finished)\n"
+    << "model: " << quoted(r.model) << "\ncontroller: " << quoted(r.controller) << "\n"
+    << "integrator: " << toString(r.integrator) << "\naccuracy: " << r.accuracy << "\n"
+    << "fixed_step_s: " << r.fixed_step_s << "\n"
+    << "status: " << s.status << "\n"
+    << "reason: " << quoted(s.reason) << "\n"
+    << "fell: " << (s.fell ? "true" : "false") << "\n"
+    << "fall_time_s: " << s.fall_time_s << "\n"
+    << "simulated_time_s: " << s.simulated_time_s << "\n"
+    << "distance_m: " << s.distance_m << "\n"
+    << "mean_speed_mps: " << s.mean_speed_mps << "\n"
+    << "steps: " << s.steps << "\n"
+    << "stride_time_s: " << s.stride_time_s << "\n"
+    << "metabolic_energy_J: " << s.metabolic_energy_J << "\n"
+    << "basal_energy_J: " << s.basal_energy_J << "\n"
+    << "mean_metabolic_rate_W: " << s.mean_metabolic_rate_W << "\n"
+    << "cost_of_transport_J_per_kg_m: " << s.cost_of_transport_J_per_kg_m << "\n"
+    << "limit_torque_squared_mean_N2m2: " << s.limit_torque_squared_mean << "\n"
+    << "wall_time_s: " << s.wall_time_s << "\n"
+    << "real_time_factor: " << s.real_time_factor << "\n"
+    << "integrator_steps: " << s.integrator_steps << "\n"
+    << "integrator_steps_attempted: " << s.integrator_steps_attempted << "\n"
+    << "realizations: " << s.realizations << "\n";
+  return y.str();
+}
+
+void writeSummaryYaml(const std::string& path, const ResultSummary& summary) {
+  writeFileAtomically(path, summaryYamlText(summary));
+}
+
+ResultSummary parseSummaryYaml(const std::string& text, const std::string& source,
+                               const std::vector<std::string>& required) {
+  const YamlNode y = YamlNode::loadString(text, source);
+  const std::vector<std::string>& known = summaryYamlKeys();
+  for (const auto& k : required)
+    if (std::find(known.begin(), known.end(), k) == known.end())
+      throw std::invalid_argument("parseSummaryYaml: '" + k + "' is not a summary.yaml key");
+  std::vector<std::string> optional;
+  for (const auto& k : known)
+    if (std::find(required.begin(), required.end(), k) == required.end()) optional.push_back(k);
+  y.expectKeys(required, optional);
+
+  ResultSummary r;
+  SimulationSummary& s = r.run;
+  r.keys = y.keys();
+  auto text_of = [&](const char* key, std::string* out) {
+    if (y.has(key)) *out = y.getString(key);
+  };
+  auto number_of = [&](const char* key, double* out) {
+    if (y.has(key)) *out = number(y[key]);
+  };
+  auto count_of = [&](const char* key, long long* out) {
+    if (y.has(key)) *out = count(y[key]);
+  };
+  text_of("model", &r.model);
+  text_of("controller", &r.controller);
+  if (y.has("integrator")) {
+    const YamlNode n = y["integrator"];
+    if (!parseIntegratorKind(n.asString(), &r.integrator))
+      throw n.error("unknown integrator '" + n.asString() + "' (" + integratorKindNames() + ")");
+  }
+  number_of("accuracy", &r.accuracy);
+  number_of("fixed_step_s", &r.fixed_step_s);
+  if (y.has("status")) s.status = y.getChoice("status", {"ok", "fell", "unstable"});
+  text_of("reason", &s.reason);
+  s.fell = y.getBool("fell", s.fell);
+  number_of("fall_time_s", &s.fall_time_s);
+  number_of("simulated_time_s", &s.simulated_time_s);
+  number_of("distance_m", &s.distance_m);
+  number_of("mean_speed_mps", &s.mean_speed_mps);
+  if (y.has("steps")) s.steps = y.getInt("steps", Range::nonNegative());
+  number_of("stride_time_s", &s.stride_time_s);
+  number_of("metabolic_energy_J", &s.metabolic_energy_J);
+  number_of("basal_energy_J", &s.basal_energy_J);
+  number_of("mean_metabolic_rate_W", &s.mean_metabolic_rate_W);
+  number_of("cost_of_transport_J_per_kg_m", &s.cost_of_transport_J_per_kg_m);
+  number_of("limit_torque_squared_mean_N2m2", &s.limit_torque_squared_mean);
+  number_of("wall_time_s", &s.wall_time_s);
+  number_of("real_time_factor", &s.real_time_factor);
+  count_of("integrator_steps", &s.integrator_steps);
+  count_of("integrator_steps_attempted", &s.integrator_steps_attempted);
+  count_of("realizations", &s.realizations);
+  return r;
+}
+
+ResultSummary readSummaryYaml(const std::string& path, const std::vector<std::string>& required) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parseSummaryYaml(ss.str(), path, required);
+}
+
+}  // namespace bioloco
