@@ -18,6 +18,7 @@
 #include "bioloco/io/AtomicFile.h"
 #include "bioloco/io/InputError.h"
 #include "bioloco/simulation/GaitSimulation.h"
+#include "bioloco/simulation/ResultColumns.h"
 #ifdef BIOLOCO_WITH_VTK
 #include "bioloco/render/DisplayGuard.h"
 #include "bioloco/render/GaitRendering.h"
@@ -201,6 +202,126 @@ TEST(ResultTouchDowns, FromVerticalGrf) {
   EXPECT_NEAR(c.first, 1.2 + late, 1e-9);
   EXPECT_NEAR(c.second, 2.2 + late, 1e-9);
   EXPECT_TRUE(findTouchDowns(r, 1).empty());  // no grf_l column
+}
+
+TEST_F(RenderExport, PlanarModelPosesStayInItsPlane) {
+  const GaitResult r = load();
+  ASSERT_GE(r.findColumn("com_z_m"), 0);
+  ASSERT_GE(r.findColumn("grf_r_z_N"), 0);
+  GaitPoser poser(r);
+  EXPECT_TRUE(poser.separatesLegs());  // both hips at z = 0
+  for (std::size_t row : {0u, 25u, 60u}) {
+    const BodyPose p = poser.poseOfRow(row);
+    for (const auto& s : p.segments)
+      for (const auto& x : s.points) EXPECT_EQ(x[2], 0.0) << s.body;
+    for (const auto& c : p.contacts) EXPECT_EQ(c.position[2], 0.0) << c.name;
+    for (const auto& m : p.mtus) EXPECT_EQ(m.origin[2], 0.0) << m.name;
+    for (const auto& g : p.grfs) EXPECT_EQ(g.force_N[2], 0.0);
+    EXPECT_EQ(p.com[2], 0.0);
+    EXPECT_NEAR(p.com[0], col(r, row, "com_x_m"), 1e-12);
+  }
+  // The drawing aid of the renderer: legs at z = ±0.1 m, MTUs 4 cm towards the side camera.
+  PoserOptions po;
+  po.leg_separation_m = 0.2;
+  po.mtu_z_offset_m = 0.04;
+  GaitPoser apart(r, po);
+  const BodyPose p = apart.poseOfRow(10);
+  for (const auto& s : p.segments)
+    for (const auto& x : s.points) EXPECT_EQ(x[2], s.leg < 0 ? 0.0 : s.leg == 0 ? 0.1 : -0.1) << s.body;
+  for (const auto& m : p.mtus) {
+    EXPECT_NEAR(m.origin[2], (m.leg == 0 ? 0.1 : -0.1) + 0.04, 1e-15) << m.name;
+    EXPECT_NEAR(m.insertion[2], (m.leg == 0 ? 0.1 : -0.1) + 0.04, 1e-15) << m.name;
+  }
+}
+
+TEST_F(RenderExport, GroundReactionsFileHasForcesAndThreeDPoints) {
+  const GaitResult r = load();
+  const std::string path = outDir("grf") + "/walk_grf.mot";
+  writeOpenSimFile(r, "grf", path);
+  const OpenSimTable t = parseOpenSimStorage(read(path), path);
+  ASSERT_EQ(t.columns.size(), 1u + 2u * 9u);
+  EXPECT_EQ(t.columns[1], "r_ground_force_vx");
+  EXPECT_EQ(t.columns[6], "r_ground_force_pz");
+  EXPECT_EQ(t.columns[18], "l_ground_torque_z");
+  ASSERT_EQ(t.rows.size(), r.table.rows());
+  GaitPoser poser(r);
+  for (std::size_t i = 0; i < t.rows.size(); i += 5) {
+    const BodyPose p = poser.poseOfRow(i);
+    for (int leg = 0; leg < 2; ++leg) {
+      const std::string s = leg == 0 ? "_r" : "_l", n = leg == 0 ? "r" : "l";
+      const double tol = 1e-6 * (1 + std::abs(col(r, i, "grf" + s + "_y_N")));
+      EXPECT_NEAR(t.rows[i][index(t, n + "_ground_force_vx")], col(r, i, "grf" + s + "_x_N"), tol);
+      EXPECT_NEAR(t.rows[i][index(t, n + "_ground_force_vy")], col(r, i, "grf" + s + "_y_N"), tol);
+      EXPECT_NEAR(t.rows[i][index(t, n + "_ground_force_vz")], col(r, i, "grf" + s + "_z_N"), tol);
+      for (int a = 0; a < 3; ++a)
+        EXPECT_NEAR(t.rows[i][index(t, n + "_ground_force_p" + "xyz"[a])], p.grfs[leg].point[a], 1e-9);
+    }
+  }
+}
+
+/** The shipped walker with its hips 0.1 m apart in z (thigh_r at z = +0.1, thigh_l at −0.1 in the HAT frame),
+ *  written next to the test output; the pins still turn about z. */
+std::string walkerWithHipsApart() {
+  std::string text = read(src("models/gh2010_walker.yaml"));
+  text.replace(text.find("set: muscles/gh2010.yaml"), 24, "set: " + src("models/muscles/gh2010.yaml"));
+  for (const char* leg : {"thigh_r", "thigh_l"}) {
+    const std::string key = std::string("  - name: ") + leg + "\n    parent: hat\n    mobilizer: pin";
+    const std::size_t at = text.find(key);
+    EXPECT_NE(at, std::string::npos) << leg;
+    text.insert(at + key.size(), std::string("\n    parent_frame: {position_m: [0, 0, ") +
+                                     (leg == std::string("thigh_r") ? "0.1" : "-0.1") + "]}");
+  }
+  const std::string path = outDir("hips_apart") + "/model.yaml";
+  writeFileAtomically(path, text);
+  return path;
+}
+
+TEST(RenderExport3D, PosesAndExportsUseTheModelsZ) {
+  GaitResult r;
+  r.model = loadModelDescription(walkerWithHipsApart());
+  std::vector<std::string> cols = {"time_s"};
+  for (const auto& c : r.model.coordinates) cols.push_back(columns::coordinate(c.name, c.rotational));
+  for (const GroundAxis a : kGroundAxes) cols.push_back(columns::comPosition(a));
+  for (const GroundAxis a : kGroundAxes) cols.push_back(columns::grf("_r", a));
+  r.table = CsvTable(cols);
+  // Standing straight with the hip point 1.02 m up; the right foot pushed sideways (30 N in z).
+  std::vector<double> row = {0.0};
+  for (const auto& c : r.model.coordinates)
+    row.push_back(c.name == "pelvis_ty"                 ? 1.02
+                  : c.name.rfind("ankle", 0) == 0       ? 90.0    // neutral
+                  : c.name.rfind("hip", 0) == 0 || c.name.rfind("knee", 0) == 0 ? 180.0  // straight
+                                                        : 0.0);  // trunk upright, pelvis_tx 0
+  row.insert(row.end(), {0.01, 1.1, 0.003, 5.0, 700.0, 30.0});
+  r.table.addRow(row);
+  row[0] = 0.01;
+  r.table.addRow(row);
+
+  PoserOptions po;
+  po.leg_separation_m = 0.2;  // ignored: the legs are apart already
+  po.mtu_z_offset_m = 0.04;
+  GaitPoser poser(r, po);
+  EXPECT_FALSE(poser.separatesLegs());
+  const BodyPose p = poser.poseOfRow(0);
+  for (const auto& s : p.segments) {
+    if (s.leg < 0) continue;
+    for (const auto& x : s.points) EXPECT_NEAR(x[2], s.leg == 0 ? 0.1 : -0.1, 1e-12) << s.body;
+  }
+  for (const auto& c : p.contacts) EXPECT_NEAR(c.position[2], c.leg == 0 ? 0.1 : -0.1, 1e-12) << c.name;
+  for (const auto& m : p.mtus) {  // HFL, GLU, HAM, RF start on the HAT at their hip's z
+    EXPECT_NEAR(m.origin[2], (m.leg == 0 ? 0.1 : -0.1) + 0.04, 1e-12) << m.name;
+    EXPECT_NEAR(m.insertion[2], (m.leg == 0 ? 0.1 : -0.1) + 0.04, 1e-12) << m.name;
+  }
+  EXPECT_NEAR(p.grfs[0].force_N[2], 30.0, 1e-12);
+  EXPECT_NEAR(p.grfs[0].point[2], 0.1, 1e-12);
+  EXPECT_NEAR(p.com[2], 0.003, 1e-12);  // com_z_m
+  // Exports: the .vtp points and the ground-reaction file carry the same z.
+  const std::string vtp = vtpOfPose(GaitPoser(r).poseOfRow(0));
+  EXPECT_NE(vtp.find(" 0.1 "), std::string::npos);
+  const OpenSimTable g = openSimGroundReactions(r);
+  EXPECT_NEAR(g.rows[0][index(g, "r_ground_force_vz")], 30.0, 1e-12);
+  EXPECT_NEAR(g.rows[0][index(g, "r_ground_force_pz")], 0.1, 1e-12);
+  EXPECT_NEAR(g.rows[0][index(g, "l_ground_force_pz")], -0.1, 1e-12);
+  EXPECT_EQ(g.rows[0][index(g, "l_ground_force_vz")], 0.0);  // no grf_l columns: zero force
 }
 
 TEST(MuscleAnchors, EveryGh2010TypeHasAnchors) {

@@ -1,4 +1,4 @@
-// bioloco export RESULT_DIR --format vtp|mot|sto --out PATH
+// bioloco export RESULT_DIR --format vtp|mot|sto|grf --out PATH
 #include <cstdio>
 #include <string>
 
@@ -11,7 +11,7 @@ namespace bioloco::cli {
 
 namespace {
 const char* kHelp =
-    "usage: bioloco export RESULT_DIR --format vtp|mot|sto --out PATH [--model PATH] [--stride N]\n"
+    "usage: bioloco export RESULT_DIR --format vtp|mot|sto|grf --out PATH [--model PATH] [--stride N]\n"
     "\n"
     "Exports a result folder of `bioloco simulate` (docs/rendering.md):\n"
     "  vtp  ParaView time series: PATH.pvd and PATH_frames/frame_NNNNN.vtp (segments as polylines, contact\n"
@@ -21,6 +21,8 @@ const char* kHelp =
     "       pelvis_tx, pelvis_ty, hip_flexion_r, knee_angle_r, ankle_angle_r, ...)\n"
     "  sto  OpenSim muscle states: /forceset/MTU/activation, fiber_length (m), normalized_fiber_length,\n"
     "       tendon_force (N)\n"
+    "  grf  OpenSim ground reactions (ExternalLoads data): per leg r_ground_force_vx/vy/vz (N),\n"
+    "       r_ground_force_px/py/pz (m, 3-D application point), r_ground_torque_x/y/z (0)\n"
     "Files are written atomically.\n";
 }  // namespace
 
@@ -32,8 +34,8 @@ int runExport(int argc, char** argv) {
   }
   if (cl.positional().size() != 1) throw InputError("expected one result folder\n" + std::string(kHelp));
   const std::string format = cl.require("--format"), out = cl.require("--out");
-  if (format != "vtp" && format != "mot" && format != "sto")
-    throw InputError("--format: expected vtp, mot or sto, got '" + format + "'");
+  if (format != "vtp" && format != "mot" && format != "sto" && format != "grf")
+    throw InputError("--format: expected vtp, mot, sto or grf, got '" + format + "'");
   const GaitResult result = loadGaitResult(cl.positional()[0], cl.get("--model", ""));
   if (format == "vtp") {
     const int n = writeVtpSeries(result, out, cl.getInt("--stride", 1));

@@ -10,27 +10,23 @@
 namespace bioloco {
 
 namespace {
-long optionalColumn(const CsvTable& t, const std::string& name) {
-  const auto& c = t.columns();
-  const auto it = std::find(c.begin(), c.end(), name);
-  return it == c.end() ? -1 : long(it - c.begin());
-}
 SimTK::Vec3 vec(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
 }  // namespace
 
 GaitPoser::GaitPoser(const GaitResult& result, PoserOptions options) : result_(result), options_(options) {
   model_ = std::make_unique<MusculoskeletalModel>(result.model);
   state_ = model_->defaultState();
-  const CsvTable& t = result.table;
   for (const auto& n : model_->getCoordinateNames()) {
     const bool rot = model_->isRotational(n);
-    const std::string col = n + (rot ? "_deg" : "_m");
-    const long c = optionalColumn(t, col);
-    if (c < 0) throw InputError(result.dir + "/timeseries.csv: no column '" + col + "' for model coordinate '" + n + "'");
+    const std::string col = columns::coordinate(n, rot);
+    const long c = result.findColumn(col);
+    if (c < 0)
+      throw InputError(resultTimeSeriesPath(result.dir) + ": no column '" + col + "' for model coordinate '" + n + "'");
     coords_.push_back({n, std::size_t(c), rot ? kRadPerDeg : 1.0});
   }
   const auto& d = result.model;
   leg_bodies_.resize(d.legs.size());
+  hip_z_.assign(d.legs.size(), 0.0);
   for (std::size_t k = 0; k < d.legs.size(); ++k) {
     const auto& L = d.legs[k];
     const char* joints[] = {"hip", "knee", "ankle"};
@@ -45,28 +41,45 @@ GaitPoser::GaitPoser(const GaitResult& result, PoserOptions options) : result_(r
       if (segs[j] == LegSegment::Thigh) {
         const auto* b = d.findBody(cd->body);
         if (b) leg_bodies_[k][int(LegSegment::Pelvis)] = b->parent;
+        if (b) hip_z_[k] = b->parent_frame.position_m[2];
       }
     }
-    grf_columns_.push_back({optionalColumn(t, "grf" + L.suffix + "_x_N"), optionalColumn(t, "grf" + L.suffix + "_y_N")});
+    std::array<long, 3> grf{};
+    for (const GroundAxis a : kGroundAxes) grf[int(a)] = result.findColumn(columns::grf(L.suffix, a));
+    grf_columns_.push_back(grf);
     for (const auto& m : model_->getMuscles()) {
       const std::string& name = m.getParameters().name;
       if (name.size() <= L.suffix.size() || name.compare(name.size() - L.suffix.size(), L.suffix.size(), L.suffix))
         continue;
       const MuscleAnchor* a = findMuscleAnchor(name.substr(0, name.size() - L.suffix.size()));
       if (!a) continue;
-      mtus_.push_back({name, int(k), a, optionalColumn(t, name + "_a"), optionalColumn(t, name + "_F_N"),
-                       optionalColumn(t, name + "_lCE_norm")});
+      mtus_.push_back({name, int(k), a, result.findColumn(columns::muscle(name, MuscleQuantity::Activation)),
+                       result.findColumn(columns::muscle(name, MuscleQuantity::TendonForce)),
+                       result.findColumn(columns::muscle(name, MuscleQuantity::NormalizedFiberLength))});
     }
   }
-  com_x_ = optionalColumn(t, "com_x_m");
-  com_y_ = optionalColumn(t, "com_y_m");
+  for (const GroundAxis a : kGroundAxes) com_columns_[int(a)] = result.findColumn(columns::comPosition(a));
+  // Legs in one plane (a planar model): both hips at the same z in the default pose.
+  model_->getSystem().realize(state_, SimTK::Stage::Position);
+  std::vector<double> hip_z;
+  for (const auto& bodies : leg_bodies_) {
+    const auto it = bodies.find(int(LegSegment::Thigh));
+    if (it != bodies.end()) hip_z.push_back(model_->getBody(it->second).getBodyOriginLocation(state_)[2]);
+  }
+  separate_legs_ = hip_z.size() >= 2;
+  for (double z : hip_z)
+    if (std::abs(z - hip_z.front()) > 1e-9) separate_legs_ = false;
 }
 
 GaitPoser::~GaitPoser() = default;
 
 double GaitPoser::legZ(int leg) const {
-  if (leg < 0 || options_.leg_separation_m == 0) return 0.0;
+  if (leg < 0 || options_.leg_separation_m == 0 || !separate_legs_) return 0.0;
   return (leg == 0 ? 0.5 : -0.5) * options_.leg_separation_m;
+}
+
+double GaitPoser::anchorZ(LegSegment segment, int leg) const {
+  return segment == LegSegment::Pelvis && leg >= 0 && leg < int(hip_z_.size()) ? hip_z_[leg] : 0.0;
 }
 
 BodyPose GaitPoser::poseAt(double t) {
@@ -130,9 +143,12 @@ BodyPose GaitPoser::pose(const std::vector<double>& row, double t) {
     PoseMtu u;
     u.name = m.name;
     u.leg = m.leg;
-    // The origin may lie on the trunk (no leg z): both ends get the leg's z, so the line stays in the leg plane.
-    u.origin = model_->getBody(ob->second).getBodyTransform(state_) * SimTK::Vec3(a->origin_m[0], a->origin_m[1], 0);
-    u.insertion = model_->getBody(ib->second).getBodyTransform(state_) * SimTK::Vec3(a->insertion_m[0], a->insertion_m[1], 0);
+    // Anchors lie in their leg's plane: on the pelvis (the trunk) at the hip's z, on leg segments at their z;
+    // both ends then get the drawing aid's leg z, so the line stays with its leg.
+    u.origin = model_->getBody(ob->second).getBodyTransform(state_) *
+               SimTK::Vec3(a->origin_m[0], a->origin_m[1], anchorZ(a->origin_segment, m.leg));
+    u.insertion = model_->getBody(ib->second).getBodyTransform(state_) *
+                  SimTK::Vec3(a->insertion_m[0], a->insertion_m[1], anchorZ(a->insertion_segment, m.leg));
     const double z = legZ(m.leg) + options_.mtu_z_offset_m;
     u.origin[2] += z;
     u.insertion[2] += z;
@@ -145,8 +161,7 @@ BodyPose GaitPoser::pose(const std::vector<double>& row, double t) {
   for (std::size_t k = 0; k < d.legs.size(); ++k) {
     PoseGrf g;
     g.leg = int(k);
-    const auto& [cx, cy] = grf_columns_[k];
-    g.force_N = SimTK::Vec3(cx >= 0 ? row[cx] : 0.0, cy >= 0 ? row[cy] : 0.0, 0.0);
+    for (int a = 0; a < 3; ++a) g.force_N[a] = grf_columns_[k][a] >= 0 ? row[grf_columns_[k][a]] : 0.0;
     SimTK::Vec3 sum(0), all(0);
     int n = 0, na = 0;
     for (const auto& c : p.contacts) {
@@ -158,8 +173,13 @@ BodyPose GaitPoser::pose(const std::vector<double>& row, double t) {
     else if (na) g.point = all / na;
     p.grfs.push_back(g);
   }
-  if (com_x_ >= 0 && com_y_ >= 0) p.com = SimTK::Vec3(row[com_x_], row[com_y_], 0);
-  else p.com = model_->getCenterOfMass(state_);
+  const auto& [cx, cy, cz] = com_columns_;
+  if (cx >= 0 && cy >= 0) {
+    // A record without com_z_m (written before it existed): the mass centre's z from the pose.
+    p.com = SimTK::Vec3(row[cx], row[cy], cz >= 0 ? row[cz] : model_->getCenterOfMass(state_)[2]);
+  } else {
+    p.com = model_->getCenterOfMass(state_);
+  }
   return p;
 }
 

@@ -1,14 +1,18 @@
 #pragma once
 /** @file
  * Poses of a recorded gait: the model of a GaitResult is rebuilt, each coordinate is set from the time series
- * (NAME_deg as a GH2010 inner angle, NAME_m as a position), the state is realized to Position and the body
- * transforms give the 3-D points of segments, joints, contact points and MTU lines (MuscleAnchors.h), with the
- * MTU activation, force and fiber length and the per-leg ground reaction force of that time.
+ * (NAME_deg as a GH2010 inner angle, NAME_m as a position; ResultColumns.h), the state is realized to Position
+ * and Simbody's body transforms give the 3-D points (Ground, m) of segments, joints, contact points and MTU
+ * lines (MuscleAnchors.h), with the MTU activation, force and fiber length and the per-leg ground reaction force
+ * of that time (grf_r_x_N, grf_r_y_N and, when recorded, grf_r_z_N). Nothing is flattened: a model whose legs
+ * are apart in z is posed where Simbody puts it; a planar model (every point at z = 0) stays at z = 0.
  *
  * Segments: a polyline per body in Ground: the body origin (its proximal joint) to the farthest of its
  * children's joints; a body without a distal joint (the HAT) ends at twice its COM offset (0.70 m for GH2010);
  * a body with contact points (a foot) runs through them and its origin, ordered along the body x axis.
  */
+#include <array>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -49,12 +53,14 @@ struct BodyPose {
   std::vector<PosePoint> contacts;
   std::vector<PoseMtu> mtus;           ///< only MTU types with anchors
   std::vector<PoseGrf> grfs;           ///< one per leg (zero force when the columns are absent)
-  SimTK::Vec3 com;                     ///< whole-body COM (from com_x_m/com_y_m, else computed)
+  SimTK::Vec3 com;                     ///< whole-body COM (from com_x_m/com_y_m/com_z_m, else computed)
   SimTK::Vec3 pelvis;                  ///< origin of the root body (the hip point)
 };
 
 struct PoserOptions {
-  /** Rendering aid: leg k is drawn at z = +s/2 (first leg) or −s/2 (second); 0 keeps the model's planar z. */
+  /** Rendering aid for a model whose legs share one plane (a planar model: both hips at the same z): leg k is
+   *  drawn at z = +s/2 (first leg) or −s/2 (second) from the model's z. 0, or a model whose hips are apart in z
+   *  (a 3-D model), keeps the model's z. */
   double leg_separation_m = 0.0;
   /** Rendering aid: MTU lines are moved this far towards +z beyond their leg (so they are seen over bones). */
   double mtu_z_offset_m = 0.0;
@@ -70,10 +76,14 @@ class GaitPoser {
   /** The pose of recorded row `row` (no interpolation). */
   BodyPose poseOfRow(std::size_t row);
   const MusculoskeletalModel& model() const { return *model_; }
+  /** True when the legs share one plane in z and PoserOptions::leg_separation_m moves them apart. */
+  bool separatesLegs() const { return separate_legs_; }
 
  private:
   BodyPose pose(const std::vector<double>& row, double t);
   double legZ(int leg) const;
+  /** z of an MTU anchor in its segment's frame: the hip's z in the pelvis frame for pelvis anchors, else 0. */
+  double anchorZ(LegSegment segment, int leg) const;
 
   const GaitResult& result_;
   PoserOptions options_;
@@ -83,8 +93,10 @@ class GaitPoser {
   std::vector<Coord> coords_;
   struct Mtu { std::string name; int leg; const MuscleAnchor* anchor; long a, f, l; };
   std::vector<Mtu> mtus_;
-  std::vector<std::pair<long, long>> grf_columns_;   // per leg (x, y), −1 when absent
-  long com_x_ = -1, com_y_ = -1;
+  std::vector<std::array<long, 3>> grf_columns_;   // per leg (x, y, z), −1 when absent
+  std::array<long, 3> com_columns_ = {-1, -1, -1};
+  std::vector<double> hip_z_;                      // per leg: the hip's z in the pelvis frame (m)
+  bool separate_legs_ = false;
   std::map<std::string, int> body_leg_;
   std::vector<std::map<int, std::string>> leg_bodies_;   // per leg: LegSegment → body name
 };

@@ -4,13 +4,11 @@
 #include <cstdio>
 #include <sstream>
 
+#include "bioloco/export/GaitPoser.h"
 #include "bioloco/io/AtomicFile.h"
 #include "bioloco/io/InputError.h"
 
 namespace bioloco {
-
-namespace {
-}
 
 std::string OpenSimTable::toString() const {
   std::ostringstream o;
@@ -37,7 +35,7 @@ OpenSimTable openSimCoordinates(const GaitResult& result) {
   struct Src { std::size_t column; double offset, sign, scale; };
   std::vector<Src> src;
   for (const auto& c : result.model.coordinates) {
-    const std::string col = c.name + (c.rotational ? "_deg" : "_m");
+    const std::string col = columns::coordinate(c.name, c.rotational);
     // Inner angle in the table is in degrees (rotational): q_deg = (φ_deg − offset_deg)/sign.
     src.push_back({result.table.column(col), c.rotational ? c.offset * 180.0 / kPi : c.offset, c.sign, 1.0});
     t.columns.push_back(c.clinical_name.empty() ? c.name : c.clinical_name);
@@ -65,7 +63,9 @@ OpenSimTable openSimMuscleStates(const GaitResult& result) {
       double lopt = 0;
       for (const auto& m : result.model.muscle_set.muscles)
         if (m.name == type) lopt = m.optimal_fiber_length_m;
-      src.push_back({result.table.column(n + "_a"), result.table.column(n + "_lCE_norm"), result.table.column(n + "_F_N"), lopt});
+      src.push_back({result.table.column(columns::muscle(n, MuscleQuantity::Activation)),
+                     result.table.column(columns::muscle(n, MuscleQuantity::NormalizedFiberLength)),
+                     result.table.column(columns::muscle(n, MuscleQuantity::TendonForce)), lopt});
       for (const char* q : {"activation", "fiber_length", "normalized_fiber_length", "tendon_force"})
         t.columns.push_back("/forceset/" + n + "/" + q);
     }
@@ -76,6 +76,26 @@ OpenSimTable openSimMuscleStates(const GaitResult& result) {
       const double l = result.table.at(r, s.l);
       row.insert(row.end(), {result.table.at(r, s.a), l * s.lopt, l, result.table.at(r, s.f)});
     }
+    t.rows.push_back(std::move(row));
+  }
+  return t;
+}
+
+OpenSimTable openSimGroundReactions(const GaitResult& result) {
+  OpenSimTable t;
+  t.name = result.model.name + "_ground_reactions";
+  t.columns.push_back("time");
+  for (const auto& L : result.model.legs) {
+    const std::string leg = L.suffix.size() > 1 && L.suffix[0] == '_' ? L.suffix.substr(1) : L.suffix;
+    for (const char* q : {"ground_force_v", "ground_force_p", "ground_torque_"})
+      for (const char* a : {"x", "y", "z"}) t.columns.push_back(leg + "_" + q + a);
+  }
+  GaitPoser poser(result);  // no drawing aids: the model's own 3-D points
+  for (std::size_t r = 0; r < result.table.rows(); ++r) {
+    const BodyPose p = poser.poseOfRow(r);
+    std::vector<double> row{p.time_s};
+    for (const PoseGrf& g : p.grfs)
+      row.insert(row.end(), {g.force_N[0], g.force_N[1], g.force_N[2], g.point[0], g.point[1], g.point[2], 0, 0, 0});
     t.rows.push_back(std::move(row));
   }
   return t;
@@ -123,7 +143,8 @@ OpenSimTable parseOpenSimStorage(const std::string& text, const std::string& sou
 void writeOpenSimFile(const GaitResult& result, const std::string& format, const std::string& path) {
   if (format == "mot") writeFileAtomically(path, openSimCoordinates(result).toString());
   else if (format == "sto") writeFileAtomically(path, openSimMuscleStates(result).toString());
-  else throw InputError("unknown OpenSim format '" + format + "' (mot, sto)");
+  else if (format == "grf") writeFileAtomically(path, openSimGroundReactions(result).toString());
+  else throw InputError("unknown OpenSim format '" + format + "' (mot, sto, grf)");
 }
 
 }  // namespace bioloco

@@ -13,6 +13,13 @@
  * `.sto` (muscle states, `inDegrees=no`): `time` and per MTU `/forceset/NAME/activation`,
  * `/forceset/NAME/fiber_length` (m, lCE/lopt × lopt), `/forceset/NAME/normalized_fiber_length` and
  * `/forceset/NAME/tendon_force` (N), the OpenSim 4 state/output path style.
+ *
+ * `grf` (ground reactions, an OpenSim ExternalLoads data file, `inDegrees=no`): `time` and per leg (suffix
+ * without its underscore, e.g. `r`) `r_ground_force_vx/vy/vz` (N, from grf_r_x_N, grf_r_y_N and grf_r_z_N; 0
+ * when a column is absent), `r_ground_force_px/py/pz` (m, the application point: the mean of the foot's
+ * contact points on the ground, GaitPoser, in the model's 3-D Ground coordinates) and `r_ground_torque_x/y/z`
+ * (0: the contact model applies point forces). In an ExternalForce: force_identifier `r_ground_force_v`,
+ * point_identifier `r_ground_force_p`, torque_identifier `r_ground_torque_`, both expressed in ground.
  */
 #include <string>
 
@@ -32,10 +39,12 @@ struct OpenSimTable {
 
 OpenSimTable openSimCoordinates(const GaitResult& result);
 OpenSimTable openSimMuscleStates(const GaitResult& result);
+OpenSimTable openSimGroundReactions(const GaitResult& result);
 /** Parses a storage file written by toString() (or OpenSim); throws InputError on malformed text. */
 OpenSimTable parseOpenSimStorage(const std::string& text, const std::string& source_name);
 
-/** Writes `result`'s .mot or .sto (chosen by `format`: "mot" | "sto") atomically to `path`. */
+/** Writes `result`'s coordinates, muscle states or ground reactions (`format`: "mot" | "sto" | "grf") atomically
+ *  to `path`. */
 void writeOpenSimFile(const GaitResult& result, const std::string& format, const std::string& path);
 
 }  // namespace bioloco

@@ -2,7 +2,8 @@
 /** @file
  * A ParaView time series of a GaitResult: `NAME.pvd` (a VTK Collection listing one dataset per frame with its
  * time) and `NAME_frames/frame_NNNNN.vtp` (XML PolyData, ASCII), written without VTK so that exports also work in
- * builds without it. Each frame holds, in Ground coordinates (m, planar model: z = 0):
+ * builds without it. Each frame holds, in the model's 3-D Ground coordinates as Simbody gives them (m; a planar
+ * model has z = 0 throughout; no drawing aids):
  *   points: segment polyline points, then contact points, then MTU origin/insertion pairs;
  *   Verts: one per contact point; Lines: one polyline per body segment, then one 2-point line per MTU;
  *   PointData: `activation`, `force_N`, `fiber_length_norm` (0 on segment and contact points);

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <functional>
+#include <initializer_list>
 #include <stdexcept>
 
 #include <vtkImageData.h>
@@ -20,23 +21,31 @@ namespace bioloco {
 
 namespace {
 
-std::size_t columnOf(const GaitResult& r, const std::string& name) {
-  const auto& c = r.table.columns();
-  const auto it = std::find(c.begin(), c.end(), name);
-  return it == c.end() ? std::size_t(-1) : std::size_t(it - c.begin());
-}
-
 SceneOptions sceneOptions(const GaitResult& r, int w, int h, bool grf, bool trail) {
   SceneOptions s;
   s.width = w, s.height = h, s.grf_arrows = grf, s.com_trail = trail;
-  s.body_weight_N = r.model.totalMass() * std::abs(r.model.gravity_mps2[1] != 0 ? r.model.gravity_mps2[1] : 9.81);
+  const auto& g = r.model.gravity_mps2;
+  const double gravity = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+  s.body_weight_N = r.model.totalMass() * (gravity != 0 ? gravity : 9.81);
   s.ground_height_m = r.model.contact ? r.model.contact->ground_height_m : 0.0;
-  // Grid over the walked range: pelvis x of the record, with margins.
-  const std::size_t px = columnOf(r, "pelvis_tx_m") != std::size_t(-1) ? columnOf(r, "pelvis_tx_m") : columnOf(r, "com_x_m");
-  double lo = 0, hi = 0;
-  if (px != std::size_t(-1))
-    for (std::size_t i = 0; i < r.table.rows(); ++i) lo = std::min(lo, r.table.at(i, px)), hi = std::max(hi, r.table.at(i, px));
+  // Grid over the walked range: the root body's x and z of the record (older records: pelvis_tx, else the COM),
+  // with margins.
+  auto first = [&](std::initializer_list<std::string> names) {
+    for (const auto& n : names)
+      if (r.findColumn(n) >= 0) return r.findColumn(n);
+    return -1L;
+  };
+  const long px = first({columns::rootPosition(GroundAxis::X), columns::coordinate("pelvis_tx", false),
+                         columns::comPosition(GroundAxis::X)});
+  const long pz = first({columns::rootPosition(GroundAxis::Z), columns::comPosition(GroundAxis::Z)});
+  double lo = 0, hi = 0, zlo = 0, zhi = 0;
+  for (std::size_t i = 0; i < r.table.rows(); ++i) {
+    if (px >= 0) lo = std::min(lo, r.table.at(i, px)), hi = std::max(hi, r.table.at(i, px));
+    if (pz >= 0) zlo = std::min(zlo, r.table.at(i, pz)), zhi = std::max(zhi, r.table.at(i, pz));
+  }
   s.grid_x_min_m = std::floor(lo) - 3, s.grid_x_max_m = std::ceil(hi) + 4;
+  s.grid_z_min_m = std::min(s.grid_z_min_m, std::floor(zlo) - 1.5);
+  s.grid_z_max_m = std::max(s.grid_z_max_m, std::ceil(zhi) + 1.5);
   return s;
 }
 

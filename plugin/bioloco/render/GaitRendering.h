@@ -19,7 +19,7 @@ struct RenderOptions {
   int width = 1280, height = 720;
   double start_s = -1, end_s = -1;   ///< time range (< 0: the record's)
   bool grf_arrows = true, com_trail = true;
-  double leg_separation_m = 0.2;     ///< drawing aid: legs at z = ±0.1 m (the model is planar)
+  double leg_separation_m = 0.2;     ///< drawing aid for a planar model: legs at z = ±0.1 m (PoserOptions)
   double watchdog_s = 60;            ///< no frame in this long: the X server is taken as hung
 };
 

@@ -176,7 +176,7 @@ GaitScene::GaitScene(const SceneOptions& o) : impl_(std::make_unique<Impl>()) {
   m.com->actor->SetVisibility(o.com_trail);
 
   // Ground: a light plane and a 0.5 m grid of lines on it.
-  const double g = o.ground_height_m, z0 = -1.5, z1 = 1.5;
+  const double g = o.ground_height_m, z0 = o.grid_z_min_m, z1 = o.grid_z_max_m;
   auto plane = make<vtkPlaneSource>();
   plane->SetOrigin(o.grid_x_min_m, g - 0.002, z0);
   plane->SetPoint1(o.grid_x_min_m, g - 0.002, z1);   // point order: normal +y (lit from above)
@@ -281,20 +281,20 @@ void GaitScene::setCamera(CameraMode mode, const SimTK::Vec3& f, double x_min, d
     case CameraMode::Side: {
       const double cx = 0.5 * (x_min + x_max), w = std::max(x_max - x_min + 1.2, 2.0);
       const double d = std::max(w / aspect, 2.0) / (2 * t);
-      c->SetFocalPoint(cx, 0.8, 0);
-      c->SetPosition(cx, 1.0, d);
+      c->SetFocalPoint(cx, 0.8, f[2]);
+      c->SetPosition(cx, 1.0, f[2] + d);
       break;
     }
     case CameraMode::Follow: {
       const double d = std::max(3.5 / aspect, 2.1) / (2 * t);
-      c->SetFocalPoint(f[0], 0.85, 0);
-      c->SetPosition(f[0], 1.05, d);
+      c->SetFocalPoint(f[0], 0.85, f[2]);
+      c->SetPosition(f[0], 1.05, f[2] + d);
       break;
     }
     case CameraMode::Front: {
       const double d = 2.1 / (2 * t) + 0.2;
-      c->SetFocalPoint(f[0], 0.85, 0);
-      c->SetPosition(f[0] + d, 1.25, 0.0);
+      c->SetFocalPoint(f[0], 0.85, f[2]);
+      c->SetPosition(f[0] + d, 1.25, f[2]);
       break;
     }
   }

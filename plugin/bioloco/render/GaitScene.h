@@ -20,7 +20,8 @@ class vtkImageData;
 namespace bioloco {
 
 /** side: fixed camera on the walker's right (+z), framing [x_min, x_max] of the run; follow: the same side view
- *  moving with the COM (about 3.5 m wide); front: in front of the walker looking back at it, moving with it. */
+ *  moving with the COM (about 3.5 m wide); front: in front of the walker looking back at it, moving with it.
+ *  Every camera looks at the z of its focus point (the COM: 0 for a planar model). */
 enum class CameraMode { Side, Follow, Front };
 bool parseCameraMode(const std::string& text, CameraMode* out);
 const char* cameraModeName(CameraMode m);
@@ -33,6 +34,7 @@ struct SceneOptions {
   bool time_label = true;
   double body_weight_N = 784.8;      ///< GRF arrow scale: one body weight = 1 m
   double grid_x_min_m = -2, grid_x_max_m = 12;   ///< ground grid extent along x
+  double grid_z_min_m = -1.5, grid_z_max_m = 1.5; ///< ground grid extent along z
   double ground_height_m = 0;
 };
 
@@ -50,7 +52,8 @@ class GaitScene {
   /** COM trail polyline (Ground, m); empty hides it. */
   void setComTrail(const std::vector<SimTK::Vec3>& points);
   void setLabel(const std::string& text);
-  /** Places the camera: `focus` is the point followed (COM) for follow/front; side frames [x_min, x_max]. */
+  /** Places the camera: `focus` is the point followed (COM) for follow/front, and gives every camera its z;
+   *  side frames [x_min, x_max]. */
   void setCamera(CameraMode mode, const SimTK::Vec3& focus, double x_min, double x_max);
   /** Renders and returns the image (RGB, owned by the scene, valid until the next call). */
   vtkImageData* capture();
