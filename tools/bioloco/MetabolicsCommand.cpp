@@ -5,6 +5,7 @@
 #include "CommandLine.h"
 #include "bioloco/io/CsvTable.h"
 #include "bioloco/muscle/MetabolicEnergyModel.h"
+#include "bioloco/muscle/MetabolicRatesTable.h"
 
 namespace bioloco::cli {
 
@@ -12,11 +13,12 @@ namespace {
 const char* kHelp =
     "usage: bioloco metabolics --input STATES.csv --out RATES.csv [--model paper|opensim_bhargava2004|umberger2010]\n"
     "\n"
-    "STATES.csv columns (SI units, velocity < 0 = shortening): excitation, activation, normalized_fiber_length,\n"
-    "  fiber_velocity_mps, active_fiber_force_N, passive_fiber_force_N, mtu_force_N, force_length,\n"
-    "  optimal_fiber_length_m, max_contraction_velocity_lopt_per_s, mass_kg, slow_twitch_fraction\n"
-    "RATES.csv: the input columns plus activation_heat_W, maintenance_heat_W, shortening_heat_W, work_rate_W,\n"
-    "  total_W (W, per muscle).\n";
+    "STATES.csv columns, found by name in any order (SI units, velocity < 0 = shortening): excitation,\n"
+    "  activation, normalized_fiber_length, fiber_velocity_mps, active_fiber_force_N, passive_fiber_force_N,\n"
+    "  mtu_force_N, force_length, optimal_fiber_length_m, max_contraction_velocity_lopt_per_s, mass_kg,\n"
+    "  slow_twitch_fraction (other columns are ignored)\n"
+    "RATES.csv: those columns in this order plus activation_heat_W, maintenance_heat_W, shortening_heat_W,\n"
+    "  work_rate_W, total_W (W, per muscle).\n";
 }
 
 int runMetabolics(int argc, char** argv) {
@@ -30,36 +32,9 @@ int runMetabolics(int argc, char** argv) {
   if (!metabolicPresetFromName(model, &options))
     throw InputError("--model: unknown model '" + model + "' (paper, opensim_bhargava2004, umberger2010)");
   const MetabolicEnergyModel met(options);
-  const CsvTable in = CsvTable::read(cl.require("--input"));
-  const char* names[] = {"excitation", "activation", "normalized_fiber_length", "fiber_velocity_mps",
-                         "active_fiber_force_N", "passive_fiber_force_N", "mtu_force_N", "force_length",
-                         "optimal_fiber_length_m", "max_contraction_velocity_lopt_per_s", "mass_kg",
-                         "slow_twitch_fraction"};
-  std::vector<std::size_t> col;
-  for (const char* n : names) col.push_back(in.column(n));
-  std::vector<std::string> outCols(std::begin(names), std::end(names));
-  for (const char* n : {"activation_heat_W", "maintenance_heat_W", "shortening_heat_W", "work_rate_W", "total_W"})
-    outCols.push_back(n);
-  CsvTable out(outCols);
-  for (std::size_t i = 0; i < in.rows(); ++i) {
-    std::vector<double> v;
-    for (std::size_t c : col) v.push_back(in.at(i, c));
-    MetabolicInputs x;
-    x.excitation = v[0];
-    x.activation = v[1];
-    x.normalized_fiber_length = v[2];
-    x.fiber_velocity_mps = v[3];
-    x.active_fiber_force_N = v[4];
-    x.passive_fiber_force_N = v[5];
-    x.mtu_force_N = v[6];
-    x.force_length = v[7];
-    x.optimal_fiber_length_m = v[8];
-    x.max_contraction_velocity_lopt_per_s = v[9];
-    const MetabolicRates r = met.rates(x, v[10], v[11]);
-    for (double y : {r.activation_heat_W, r.maintenance_heat_W, r.shortening_heat_W, r.work_rate_W, r.total_W})
-      v.push_back(y);
-    out.addRow(v);
-  }
+  const std::string input = cl.require("--input");
+  const CsvTable in = CsvTable::read(input);
+  const CsvTable out = metabolicRatesTable(met, in, input);  // columns by name, in any order
   out.write(cl.require("--out"), 17);
   std::fprintf(stderr, "[metabolics] %zu rows, model %s -> %s\n", in.rows(), model.c_str(),
                cl.require("--out").c_str());

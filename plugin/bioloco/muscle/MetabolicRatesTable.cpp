@@ -1,0 +1,72 @@
+#include "bioloco/muscle/MetabolicRatesTable.h"
+
+#include <algorithm>
+
+#include "bioloco/io/InputError.h"
+
+namespace bioloco {
+
+namespace {
+std::string join(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+  return s;
+}
+}  // namespace
+
+const std::vector<std::string>& metabolicStateColumns() {
+  static const std::vector<std::string> c = {
+      "excitation",           "activation",           "normalized_fiber_length", "fiber_velocity_mps",
+      "active_fiber_force_N", "passive_fiber_force_N", "mtu_force_N",            "force_length",
+      "optimal_fiber_length_m", "max_contraction_velocity_lopt_per_s", "mass_kg", "slow_twitch_fraction"};
+  return c;
+}
+
+const std::vector<std::string>& metabolicRateColumns() {
+  static const std::vector<std::string> c = {"activation_heat_W", "maintenance_heat_W", "shortening_heat_W",
+                                             "work_rate_W", "total_W"};
+  return c;
+}
+
+CsvTable metabolicRatesTable(const MetabolicEnergyModel& met, const CsvTable& in, const std::string& source) {
+  const auto& names = metabolicStateColumns();
+  const auto& have = in.columns();
+  std::vector<std::string> missing;
+  std::vector<std::size_t> col;
+  for (const auto& n : names) {
+    const auto it = std::find(have.begin(), have.end(), n);
+    if (it == have.end()) missing.push_back(n);
+    else col.push_back(std::size_t(it - have.begin()));
+  }
+  if (!missing.empty())
+    throw InputError(source + ": missing column" + (missing.size() > 1 ? "s " : " ") + join(missing) +
+                     " (needed: " + join(names) + "; found: " + join(have) + ")");
+  auto value = [&](std::size_t row, const char* name) {
+    const std::size_t k = std::size_t(std::find(names.begin(), names.end(), name) - names.begin());
+    return in.at(row, col.at(k));
+  };
+  std::vector<std::string> outCols = names;
+  outCols.insert(outCols.end(), metabolicRateColumns().begin(), metabolicRateColumns().end());
+  CsvTable out(outCols);
+  for (std::size_t i = 0; i < in.rows(); ++i) {
+    MetabolicInputs x;
+    x.excitation = value(i, "excitation");
+    x.activation = value(i, "activation");
+    x.normalized_fiber_length = value(i, "normalized_fiber_length");
+    x.fiber_velocity_mps = value(i, "fiber_velocity_mps");
+    x.active_fiber_force_N = value(i, "active_fiber_force_N");
+    x.passive_fiber_force_N = value(i, "passive_fiber_force_N");
+    x.mtu_force_N = value(i, "mtu_force_N");
+    x.force_length = value(i, "force_length");
+    x.optimal_fiber_length_m = value(i, "optimal_fiber_length_m");
+    x.max_contraction_velocity_lopt_per_s = value(i, "max_contraction_velocity_lopt_per_s");
+    const MetabolicRates r = met.rates(x, value(i, "mass_kg"), value(i, "slow_twitch_fraction"));
+    std::vector<double> row;
+    for (std::size_t k = 0; k < names.size(); ++k) row.push_back(in.at(i, col[k]));
+    row.insert(row.end(), {r.activation_heat_W, r.maintenance_heat_W, r.shortening_heat_W, r.work_rate_W, r.total_W});
+    out.addRow(row);
+  }
+  return out;
+}
+
+}  // namespace bioloco
