@@ -1,8 +1,12 @@
 // The MTU as a Simbody force element: geometry, torque signs, activation dynamics, equilibrium, experiments.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
+#include "../support/TestFiles.h"
 #include "LegRig.h"
 #include "bioloco/core/Units.h"
+#include "bioloco/io/InputError.h"
 #include "bioloco/muscle/MusculotendonBench.h"
 #include "bioloco/muscle/MusculotendonEquilibrium.h"
 #include "bioloco/muscle/MusculotendonExperiments.h"
@@ -145,6 +149,42 @@ TEST(MusculotendonForce, QuickReleaseReproducesForceVelocityCurve) {
     // Near zero load the velocity approaches −v_max·l_opt·(1 − small).
     EXPECT_LT(points[0].measured_normalized_velocity, -0.6);
   }
+}
+
+TEST(MusculotendonExperiments, BatteryTablesSummaryAndFiles) {
+  ExperimentBatteryOptions o;
+  o.muscles = {"TA", "SOL"};
+  o.fiber_lengths = {1.0};
+  o.load_fractions = {0.5};
+  std::vector<std::string> seen;
+  o.progress = [&](const MusculotendonParameters& m, int index, int count) {
+    seen.push_back(m.name + " " + std::to_string(index) + "/" + std::to_string(count));
+  };
+  const ExperimentBattery b = runExperimentBattery(gh2010(), "gh2010.yaml", o);
+  EXPECT_EQ(seen, (std::vector<std::string>{"TA 1/2", "SOL 2/2"}));
+  EXPECT_EQ(b.force_length.rows(), 4u);    // 2 muscles x (a = 1, a = u_min) x 1 length
+  EXPECT_EQ(b.force_velocity.rows(), 2u);  // 2 muscles x 1 load
+  EXPECT_GT(b.activation_step.rows(), 100u);
+  EXPECT_EQ(b.twitch.columns(), b.activation_step.columns());
+  EXPECT_EQ(b.activation_step.at(0, 0), 0.0);                             // muscle index: TA first
+  EXPECT_EQ(b.force_velocity.at(1, 0), 1.0);                              // then SOL
+  EXPECT_NEAR(b.force_velocity.at(1, 1), 0.5, 1e-12);                     // load fraction
+  EXPECT_EQ(b.summary_yaml.rfind("# bioloco mtu-experiment: per-muscle results.", 0), 0u);
+  EXPECT_NE(b.summary_yaml.find("muscle_set: gh2010.yaml\n"), std::string::npos);
+  EXPECT_NE(b.summary_yaml.find("  TA:\n    index: 0\n    mass_kg: "), std::string::npos) << b.summary_yaml;
+  EXPECT_NE(b.summary_yaml.find("  SOL:\n    index: 1\n"), std::string::npos);
+  EXPECT_NE(b.summary_yaml.find("force_velocity_max_error_fraction_F0: "), std::string::npos);
+  EXPECT_NE(b.summary_yaml.find("\nwall_time_s: "), std::string::npos);
+  const std::string d = test::freshOutputDir("mtu_battery");
+  writeExperimentBattery(b, d + "/out");
+  for (const char* f : {"activation_step.csv", "twitch.csv", "force_length.csv", "force_velocity.csv", "summary.yaml"})
+    EXPECT_TRUE(std::filesystem::exists(d + "/out/" + f)) << f;
+  o.muscles = {"NOPE"};
+  EXPECT_THROW(runExperimentBattery(gh2010(), "gh2010.yaml", o), InputError);
+  // The default sweep: 0.5, 0.6, ..., 1.6 (12 lengths).
+  const auto l = defaultBatteryFiberLengths();
+  ASSERT_EQ(l.size(), 12u);
+  EXPECT_NEAR(l.back(), 1.6, 1e-9);
 }
 
 TEST(MusculotendonForce, MetabolicEnergyStateIntegratesTheRate) {

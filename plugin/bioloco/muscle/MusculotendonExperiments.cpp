@@ -1,7 +1,12 @@
 #include "bioloco/muscle/MusculotendonExperiments.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "bioloco/io/AtomicFile.h"
 
 #include "bioloco/muscle/MusculotendonBench.h"
 #include "bioloco/muscle/MusculotendonEquilibrium.h"
@@ -199,6 +204,96 @@ std::vector<QuickReleasePoint> runQuickRelease(const MusculotendonParameters& m,
     out.push_back(p);
   }
   return out;
+}
+
+std::vector<double> defaultBatteryFiberLengths() {
+  std::vector<double> lengths;
+  for (double l = 0.5; l <= 1.6001; l += 0.1) lengths.push_back(l);
+  return lengths;
+}
+
+ExperimentBattery runExperimentBattery(const MuscleSet& set, const std::string& set_name,
+                                       const ExperimentBatteryOptions& o) {
+  std::vector<const MusculotendonParameters*> muscles;
+  if (!o.muscles.empty())
+    for (const auto& n : o.muscles) muscles.push_back(&set.get(n));
+  else
+    for (const auto& m : set.muscles) muscles.push_back(&m);
+
+  const auto wall0 = std::chrono::steady_clock::now();
+  const MetabolicEnergyModel met(set.metabolics);
+  ExperimentBattery b;
+  b.activation_step = CsvTable({"muscle", "time_s", "excitation", "activation", "normalized_fiber_length",
+                                "tendon_force_N", "metabolic_rate_W"});
+  b.twitch = CsvTable(b.activation_step.columns());
+  b.force_length = CsvTable({"muscle", "activation", "target_normalized_fiber_length", "mtu_length_m",
+                             "simulated_normalized_fiber_length", "simulated_force_N", "analytic_force_N", "error_N"});
+  b.force_velocity = CsvTable({"muscle", "load_fraction", "measured_velocity_mps", "measured_normalized_velocity",
+                               "normalized_fiber_length", "tendon_force_N", "analytic_force_N", "error_N"});
+  std::ostringstream summary;
+  summary << "# bioloco mtu-experiment: per-muscle results. Forces in N, times in s.\n"
+          << "muscle_set: " << set_name << "\n"
+          << "options: {fl_exponent: " << set.curves.fl_exponent
+          << ", pe_scaled_by_fv: " << (set.curves.pe_scaled_by_fv ? "true" : "false")
+          << ", tendon_curve: " << toString(set.curves.tendon_curve) << "}\n"
+          << "muscles:\n";
+
+  int index = 0;
+  for (const MusculotendonParameters* mp : muscles) {
+    const MusculotendonParameters& m = *mp;
+    const double id = index++;
+    if (o.progress) o.progress(m, index, int(muscles.size()));
+    const StepResponse sr = runActivationStep(m, set.curves, set.metabolics, m.referenceLength(), o.step_time_s,
+                                              o.step_duration_s, o.experiment);
+    for (const auto& s : sr.samples)
+      b.activation_step.addRow({id, s.time_s, s.excitation, s.activation, s.normalized_fiber_length,
+                                s.tendon_force_N, s.metabolic_rate_W});
+    const TwitchResult tw = runTwitch(m, set.curves, set.metabolics, o.twitch_pulse_s, o.twitch_duration_s, o.experiment);
+    for (const auto& s : tw.samples)
+      b.twitch.addRow({id, s.time_s, s.excitation, s.activation, s.normalized_fiber_length, s.tendon_force_N,
+                       s.metabolic_rate_W});
+    double flMax = 0, fvMax = 0;
+    for (double a : {1.0, m.min_excitation})
+      for (const auto& p : runForceLengthSweep(m, set.curves, set.metabolics, a, o.fiber_lengths, o.experiment)) {
+        const double e = p.simulated_force_N - p.analytic_force_N;
+        flMax = std::max(flMax, std::abs(e));
+        b.force_length.addRow({id, p.activation, p.target_normalized_fiber_length, p.mtu_length_m,
+                               p.simulated_normalized_fiber_length, p.simulated_force_N, p.analytic_force_N, e});
+      }
+    for (const auto& p :
+         runQuickRelease(m, set.curves, set.metabolics, o.load_fractions, o.quick_release_delay_s, o.experiment)) {
+      const double e = p.tendon_force_N - p.analytic_force_N;
+      fvMax = std::max(fvMax, std::abs(e));
+      b.force_velocity.addRow({id, p.load_N / m.max_isometric_force_N, p.measured_velocity_mps,
+                               p.measured_normalized_velocity, p.normalized_fiber_length, p.tendon_force_N,
+                               p.analytic_force_N, e});
+    }
+    summary << "  " << m.name << ":\n"
+            << "    index: " << id << "\n"
+            << "    mass_kg: " << met.muscleMass(m.max_isometric_force_N, m.optimal_fiber_length_m) << "\n"
+            << "    activation_time_to_63_percent_s: " << sr.time_to_63_percent_s << "\n"
+            << "    twitch_peak_force_N: " << tw.peak_force_N << "\n"
+            << "    twitch_time_to_peak_s: " << tw.time_to_peak_s << "\n"
+            << "    twitch_half_relaxation_s: " << tw.half_relaxation_s << "\n"
+            << "    force_length_max_error_N: " << flMax << "\n"
+            << "    force_length_max_error_fraction_F0: " << flMax / m.max_isometric_force_N << "\n"
+            << "    force_velocity_max_error_N: " << fvMax << "\n"
+            << "    force_velocity_max_error_fraction_F0: " << fvMax / m.max_isometric_force_N << "\n";
+  }
+  b.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  summary << "muscle_index_column: \"the 'muscle' column of every CSV is the index above\"\n"
+          << "wall_time_s: " << b.wall_time_s << "\n";
+  b.summary_yaml = summary.str();
+  return b;
+}
+
+void writeExperimentBattery(const ExperimentBattery& b, const std::string& dir) {
+  std::filesystem::create_directories(dir);
+  b.activation_step.write(dir + "/activation_step.csv");
+  b.twitch.write(dir + "/twitch.csv");
+  b.force_length.write(dir + "/force_length.csv");
+  b.force_velocity.write(dir + "/force_velocity.csv");
+  writeFileAtomically(dir + "/summary.yaml", b.summary_yaml);
 }
 
 }  // namespace bioloco
