@@ -6,7 +6,10 @@
 
 #include "../support/TestFiles.h"
 #include "bioloco/io/InputError.h"
+#include "bioloco/export/GaitPoser.h"
+#include "bioloco/simulation/GaitResult.h"
 #include "bioloco/simulation/GaitSimulation.h"
+#include "bioloco/simulation/ResultSummary.h"
 
 namespace bioloco {
 namespace {
@@ -53,6 +56,35 @@ TEST(FreeRoot, ADroppedBoxFallsLandsAndSettlesAtItsStaticPenetration) {
   EXPECT_GT(s.distance_m, 0.05);
   EXPECT_EQ(s.steps, 0);               // no gait state machine
   EXPECT_EQ(s.basal_energy_J, 0.0);    // no muscles, no metabolic model
+}
+
+TEST(FreeRoot, TheRecordPosesTheFreeRootForExportsAndRendering) {
+  const std::string model = test::sourcePath("tests/simulation/data/free_box.yaml");
+  const std::string controller = test::sourcePath("tests/simulation/data/drop_box.yaml");
+  const GaitSimulation sim(model, controller);
+  SimulationOptions o;
+  o.duration_s = 6.0;
+  o.stop_on_fall = false;
+  CsvTable ts(sim.timeSeriesColumns());
+  const SimulationSummary s = sim.run(o, &ts);
+  const std::string dir = test::freshOutputDir("free_root_record");
+  writeResultFolder(dir, &ts, makeResultSummary(s, model, controller, o));
+  const GaitResult result = loadGaitResult(dir);
+  GaitPoser poser(result);
+  // Start: the four corners 0.2 m above the ground, the box level; end: resting on all four corners at the
+  // static penetration, whatever it rotated while bouncing. The poser reads the quaternion root from the record.
+  const BodyPose first = poser.poseOfRow(0), last = poser.poseOfRow(ts.rows() - 1);
+  ASSERT_EQ(first.contacts.size(), 4u);
+  for (const auto& c : first.contacts) EXPECT_NEAR(c.position[1], 0.2, 1e-9) << c.name;
+  for (const auto& c : last.contacts) EXPECT_NEAR(c.position[1], -98.1 / 40000.0, 3e-4) << c.name;
+  // The posed root is where the record says it is (timeseries.csv holds 10 significant digits).
+  const std::size_t row = ts.rows() - 1;
+  EXPECT_NEAR(last.pelvis[0], ts.at(row, ts.column("root_x_m")), 1e-9);
+  EXPECT_NEAR(last.pelvis[1], ts.at(row, ts.column("root_y_m")), 1e-9);
+  EXPECT_NEAR(last.pelvis[2], ts.at(row, ts.column("root_z_m")), 1e-9);
+  const double qn = std::hypot(std::hypot(ts.at(row, ts.column("root_qw")), ts.at(row, ts.column("root_qx"))),
+                               std::hypot(ts.at(row, ts.column("root_qy")), ts.at(row, ts.column("root_qz"))));
+  EXPECT_NEAR(qn, 1.0, 1e-12);
 }
 
 TEST(FreeRoot, FallDetectionUsesTheHeightAlongTheUpAxis) {
