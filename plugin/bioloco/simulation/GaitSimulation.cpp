@@ -8,10 +8,9 @@
 #include "bioloco/core/Units.h"
 #include "bioloco/io/InputError.h"
 #include "bioloco/simulation/FallDetector.h"
+#include "bioloco/simulation/GaitRecorder.h"
 #include "bioloco/simulation/GaitStatistics.h"
 #include "bioloco/simulation/IntegratorFactory.h"
-#include "bioloco/io/YamlNode.h"
-#include "bioloco/simulation/ResultColumns.h"
 
 namespace bioloco {
 
@@ -95,7 +94,6 @@ GaitSimulation::~GaitSimulation() = default;
 
 void GaitSimulation::build(const ModelDescription& desc, const ControllerDescription& controllers) {
   model_ = std::make_unique<MusculoskeletalModel>(desc);
-  for (const LegDescription& L : desc.legs) legSuffixes_.push_back(L.suffix);
   controllers_ = std::make_unique<ControllerComposition>(*model_, controllers);
 }
 
@@ -104,16 +102,6 @@ const ReflexController& GaitSimulation::controller() const {
     if (const auto* r = dynamic_cast<const ReflexControllerComponent*>(&controllers_->component(i)))
       return r->controller();
   throw std::logic_error("GaitSimulation::controller(): the composition has no reflex controller");
-}
-
-double GaitSimulation::trunkLean(const State& s) const {
-  const GaitPhaseSource* p = controllers_->gaitPhases();
-  return p ? p->trunkLean(s) : 0.0;
-}
-
-GaitPhase GaitSimulation::phase(const State& s, int leg) const {
-  const GaitPhaseSource* p = controllers_->gaitPhases();
-  return p && leg < p->numLegs() ? p->phase(s, leg) : GaitPhase::Swing;
 }
 
 State GaitSimulation::makeInitialState() const {
@@ -157,96 +145,7 @@ State GaitSimulation::makeInitialState() const {
   return s;
 }
 
-std::vector<std::string> GaitSimulation::timeSeriesColumns() const {
-  // Names from ResultColumns.h; the order is the order of sampleRow().
-  using G = GroundAxis;
-  std::vector<std::string> c = {columns::time(),          columns::comPosition(G::X), columns::comPosition(G::Y),
-                                columns::comPosition(G::Z), columns::comVelocity(G::X), columns::trunkLean(),
-                                columns::rootPosition(G::X), columns::rootPosition(G::Y),
-                                columns::rootPosition(G::Z),  columns::rootOrientation(0),
-                                columns::rootOrientation(1),  columns::rootOrientation(2),
-                                columns::rootOrientation(3)};
-  for (const auto& n : model_->getCoordinateNames()) {
-    const bool rot = model_->isRotational(n);
-    c.push_back(columns::coordinate(n, rot));
-    c.push_back(columns::coordinateVelocity(n, rot));
-  }
-  for (const auto& sfx : legSuffixes_) {
-    for (const LegJoint j : kLegJoints) c.push_back(columns::clinicalAngle(j, sfx));
-    for (const LegJoint j : kLegJoints) {
-      c.push_back(columns::muscleTorque(j, sfx));
-      c.push_back(columns::limitTorque(j, sfx));
-    }
-    for (const G a : kGroundAxes) c.push_back(columns::grf(sfx, a));
-    c.push_back(columns::phase(sfx));
-  }
-  for (const auto& m : model_->getMuscles())
-    for (const MuscleQuantity q : kMuscleQuantities) c.push_back(columns::muscle(m.getParameters().name, q));
-  if (model_->hasContact())  // the sum over all contact points
-    for (const G a : kGroundAxes) c.push_back(columns::grf("_total", a));
-  return c;
-}
-
-double GaitSimulation::muscleTorque(const State& s, const LegDescription& leg, const std::string& joint) const {
-  double tau = 0;
-  for (const auto& m : model_->getMuscles()) {
-    const auto& p = m.getParameters();
-    const bool onLeg = p.name.size() >= leg.suffix.size() &&
-                       p.name.compare(p.name.size() - leg.suffix.size(), leg.suffix.size(), leg.suffix) == 0;
-    if (!onLeg) continue;
-    for (std::size_t k = 0; k < p.joints.size(); ++k)
-      if (p.joints[k].joint == joint) tau += m.getOutputs(s).joint_torques_Nm[k];  // muscle-set joint names
-  }
-  return tau;
-}
-
-std::vector<double> GaitSimulation::sampleRow(const State& s) const {
-  const auto& matter = model_->getMatter();
-  std::vector<double> r;
-  const SimTK::Vec3 com = model_->getCenterOfMass(s), v = model_->getCenterOfMassVelocity(s);
-  r.insert(r.end(), {s.getTime(), com[0], com[1], com[2], v[0], trunkLean(s) / kRadPerDeg});
-  const SimTK::Transform& X_GR = model_->getRootBody().getBodyTransform(s);
-  const SimTK::Quaternion q(X_GR.R());
-  r.insert(r.end(), {X_GR.p()[0], X_GR.p()[1], X_GR.p()[2], q[0], q[1], q[2], q[3]});
-  for (const auto& n : model_->getCoordinateNames()) {
-    const bool rot = model_->isRotational(n);
-    const auto& c = model_->getCoordinate(n);
-    r.push_back(c.angle(matter, s) / (rot ? kRadPerDeg : 1.0));
-    r.push_back(c.angularVelocity(matter, s) / (rot ? kRadPerDeg : 1.0));
-  }
-  const auto& desc = model_->getDescription();
-  for (int leg = 0; leg < static_cast<int>(desc.legs.size()); ++leg) {
-    const auto& L = desc.legs[leg];
-    const double hip = model_->getCoordinate(L.joints.at("hip")).angle(matter, s);
-    const double knee = model_->getCoordinate(L.joints.at("knee")).angle(matter, s);
-    const double ankle = model_->getCoordinate(L.joints.at("ankle")).angle(matter, s);
-    r.insert(r.end(), {180 - hip / kRadPerDeg, 180 - knee / kRadPerDeg, 90 - ankle / kRadPerDeg});
-    for (const char* j : {"hip", "knee", "ankle"}) {
-      const std::string coord = L.joints.at(j);
-      const double muscle = muscleTorque(s, L, j);
-      double limit = 0;
-      for (const auto& l : model_->getSoftLimits())
-        if (l.getCoordinate().name() == coord) limit += l.getTorque(s);
-      r.push_back(muscle);
-      r.push_back(limit);
-    }
-    const SimTK::MobilizedBodyIndex foot = model_->getCoordinate(L.joints.at("ankle")).mobilizedBodyIndex();
-    const SimTK::Vec3 grf = model_->getContact().getBodyForce(s, foot);
-    r.insert(r.end(), {grf[0], grf[1], grf[2]});
-    r.push_back(static_cast<double>(phase(s, leg)));
-  }
-  for (const auto& m : model_->getMuscles()) {
-    const auto& o = m.getOutputs(s);
-    r.insert(r.end(), {o.excitation, o.activation, o.kin.tendon_force_N, o.kin.normalized_fiber_length,
-                       o.kin.fiber_velocity_mps, o.metabolic.total_W});
-  }
-  if (model_->hasContact()) {  // the sum over all contact points (N, Ground)
-    SimTK::Vec3 total(0);
-    for (const auto& p : model_->getContact().getOutputs(s)) total += p.force();
-    r.insert(r.end(), {total[0], total[1], total[2]});
-  }
-  return r;
-}
+std::vector<std::string> GaitSimulation::timeSeriesColumns() const { return GaitRecorder(*model_, *controllers_).columns(); }
 
 SimulationSummary GaitSimulation::run(const SimulationOptions& o, CsvTable* ts) const {
   SimulationSummary sum;
@@ -260,7 +159,8 @@ SimulationSummary GaitSimulation::run(const SimulationOptions& o, CsvTable* ts) 
   stepper.initialize(s0);
   const double chunk = o.record_interval_s > 0 ? o.record_interval_s : o.check_interval_s;
   const int n = static_cast<int>(std::ceil(o.duration_s / chunk - 1e-9));
-  if (ts) ts->addRow(sampleRow(integ->getState()));
+  const GaitRecorder recorder(*model_, *controllers_);
+  if (ts) ts->addRow(recorder.sample(integ->getState()));
   const FallDetector falls(*model_, o, s0);
   StepCounter steps(controllers_->gaitPhases(), s0);
   GaitStatistics statistics(*model_, *controllers_, s0);
@@ -289,7 +189,7 @@ SimulationSummary GaitSimulation::run(const SimulationOptions& o, CsvTable* ts) 
     steps.update(s);
     lastGood = endQuantities(*model_, s);
     statistics.sample(s);
-    if (ts) ts->addRow(sampleRow(s));
+    if (ts) ts->addRow(recorder.sample(s));
     if (falls.hasFallen(s) && !sum.fell) {
       sum.fell = true;
       sum.fall_time_s = s.getTime();

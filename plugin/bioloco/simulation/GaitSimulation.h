@@ -3,7 +3,7 @@
  * One gait simulation: a MusculoskeletalModel driven by a ControllerComposition (e.g. the paper's reflex
  * controller; control/ControllerComposition.h), from the controller file's initial state, integrated by one of
  * Simbody's integrators (IntegratorFactory.h), with fall detection (FallDetector.h), optional time-series
- * recording and a summary (distance, speed, steps, stride time, cost of transport, effort terms; GaitStatistics.h).
+ * recording (GaitRecorder.h) and a summary (distance, speed, steps, stride time, cost of transport, effort terms; GaitStatistics.h).
  * Used by `bioloco simulate` and, for each sample, by the optimizer.
  */
 #include <memory>
@@ -50,16 +50,10 @@ class GaitSimulation {
 
  private:
   void build(const ModelDescription& model, const ControllerDescription& controllers);
-  std::vector<double> sampleRow(const SimTK::State& s) const;
-  /** Sum of the leg's MTU torques on `joint` (the muscle set's name: hip, knee, ankle), N·m on the inner angle. */
-  double muscleTorque(const SimTK::State& s, const LegDescription& leg, const std::string& joint) const;
-  double trunkLean(const SimTK::State& s) const;
-  GaitPhase phase(const SimTK::State& s, int leg) const;
 
   GaitInitialState initial_;
   std::unique_ptr<MusculoskeletalModel> model_;        // destroyed after controllers_ (declared first)
   std::unique_ptr<ControllerComposition> controllers_;
-  std::vector<std::string> legSuffixes_;
 };
 
 }  // namespace bioloco

@@ -2,13 +2,9 @@
 
 namespace bioloco {
 
-namespace {
-const char* const kJoints[3] = {"hip", "knee", "ankle"};
-}
-
 GaitStatistics::GaitStatistics(const MusculoskeletalModel& model, const ControllerComposition& controllers,
                                const SimTK::State& s0)
-    : model_(model), controllers_(controllers) {
+    : model_(model), controllers_(controllers), muscleTorques_(model) {
   const ModelDescription& desc = model.getDescription();
   if (!desc.legs.empty() && desc.legs[0].joints.count("hip")) {
     trunk_ = &model.getMatter()
@@ -16,26 +12,6 @@ GaitStatistics::GaitStatistics(const MusculoskeletalModel& model, const Controll
                   .getParentMobilizedBody();
     headStation_ = 2.0 * trunk_->getBodyMassCenterStation(s0);
   }
-  const auto& muscles = model.getMuscles();
-  for (const LegDescription& L : desc.legs) {
-    std::array<std::vector<std::pair<int, int>>, 3> legTerms;
-    for (std::size_t m = 0; m < muscles.size(); ++m) {
-      const auto& p = muscles[m].getParameters();
-      const bool onLeg = p.name.size() >= L.suffix.size() &&
-                         p.name.compare(p.name.size() - L.suffix.size(), L.suffix.size(), L.suffix) == 0;
-      if (!onLeg) continue;
-      for (int j = 0; j < 3; ++j)
-        for (std::size_t k = 0; k < p.joints.size(); ++k)
-          if (p.joints[k].joint == kJoints[j]) legTerms[j].emplace_back(static_cast<int>(m), static_cast<int>(k));
-    }
-    torqueTerms_.push_back(legTerms);
-  }
-}
-
-double GaitStatistics::muscleTorque(const SimTK::State& s, int leg, int joint) const {
-  double tau = 0;
-  for (const auto& [m, k] : torqueTerms_[leg][joint]) tau += model_.getMuscles()[m].getOutputs(s).joint_torques_Nm[k];
-  return tau;
 }
 
 void GaitStatistics::sample(const SimTK::State& s) {
@@ -45,9 +21,9 @@ void GaitStatistics::sample(const SimTK::State& s) {
   sumLean_ += lean;
   sumLean2_ += lean * lean;
   if (trunk_) sumHead2_ += trunk_->findStationAccelerationInGround(s, headStation_).normSqr();
-  for (std::size_t leg = 0; leg < torqueTerms_.size(); ++leg)
+  for (int leg = 0; leg < muscleTorques_.numLegs(); ++leg)
     for (int j = 0; j < 3; ++j) {
-      const double tau = muscleTorque(s, static_cast<int>(leg), j);
+      const double tau = muscleTorques_.torque(s, leg, j);
       sumTau2_ += tau * tau;
     }
   for (const auto& m : model_.getMuscles()) sumA2_ += m.getActivation(s) * m.getActivation(s);

@@ -13,6 +13,7 @@
 
 #include "bioloco/control/ControllerComposition.h"
 #include "bioloco/model/MusculoskeletalModel.h"
+#include "bioloco/simulation/LegMuscleTorques.h"
 #include "bioloco/simulation/SimulationSummary.h"
 
 namespace bioloco {
@@ -28,17 +29,13 @@ class GaitStatistics {
   void sample(const SimTK::State& state);
   /** Writes the means into `summary` (unchanged when nothing was sampled). */
   void writeTo(SimulationSummary* summary) const;
-  /** Σ over the leg's MTUs of their torque on muscle-set joint `joint` (0 hip, 1 knee, 2 ankle), N·m on the inner
-   *  angle; Stage::Dynamics. */
-  double muscleTorque(const SimTK::State& state, int leg, int joint) const;
 
  private:
   const MusculoskeletalModel& model_;
   const ControllerComposition& controllers_;
   const SimTK::MobilizedBody* trunk_ = nullptr;
   SimTK::Vec3 headStation_{0};
-  /** Per leg and joint (hip, knee, ankle): (MTU index, attachment index) pairs, in MTU order. */
-  std::vector<std::array<std::vector<std::pair<int, int>>, 3>> torqueTerms_;
+  LegMuscleTorques muscleTorques_;
   double sumLean_ = 0, sumLean2_ = 0, sumHead2_ = 0, sumTau2_ = 0, sumA2_ = 0, sumServo2_ = 0;
   long samples_ = 0;
 };
