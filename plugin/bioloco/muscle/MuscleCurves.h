@@ -67,6 +67,10 @@ struct MuscleCurveParameters {
    *  0.1) use it to bound the fiber velocity; here it also removes the stiff fiber mode of a lightly activated
    *  MTU (rate ≈ v_max·k_SE/(β + (1+K)·a·f_L), docs/benchmarks.md). Option `fiber_damping`. */
   double fiber_damping = 0.0;
+  /** Whether activation follows excitation through first-order dynamics ȧ = (u − a)/τ (GH2010, the paper's §3.1;
+   *  default) or equals it instantly, a = u (the paper's §6 ablation "no activation dynamics"). The activation
+   *  state is then held constant and unused. Option `activation_dynamics`. */
+  bool activation_dynamics = true;
 };
 
 /** Parses "gh2010_quadratic" / "thelen2003_exponential"; returns false for anything else. */

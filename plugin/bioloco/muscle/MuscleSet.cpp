@@ -114,12 +114,13 @@ const MusculotendonParameters& MuscleSet::get(const std::string& n) const {
 }
 
 void applyMuscleOptions(const YamlNode& o, MuscleCurveParameters* c) {
-  o.expectKeys({}, {"fl_exponent", "pe_scaled_by_fv", "tendon_curve", "fiber_damping"});
+  o.expectKeys({}, {"fl_exponent", "pe_scaled_by_fv", "tendon_curve", "fiber_damping", "activation_dynamics"});
   c->fl_exponent = o.getDouble("fl_exponent", c->fl_exponent, Range::closed(1, 10));
   c->pe_scaled_by_fv = o.getBool("pe_scaled_by_fv", c->pe_scaled_by_fv);
   if (o.has("tendon_curve"))
     parseTendonCurve(o.getChoice("tendon_curve", {"gh2010_quadratic", "thelen2003_exponential"}), &c->tendon_curve);
   c->fiber_damping = o.getDouble("fiber_damping", c->fiber_damping, Range::closed(0, 10));
+  c->activation_dynamics = o.getBool("activation_dynamics", c->activation_dynamics);
 }
 
 MuscleSet loadMuscleSet(const std::string& path) { return parse(YamlNode::loadFile(path)); }

@@ -33,7 +33,8 @@ MuscleSet loadMuscleSet(const std::string& path);
 MuscleSet parseMuscleSet(const std::string& yaml_text, const std::string& source_name);
 
 class YamlNode;
-/** Applies an `options:` block (fl_exponent, pe_scaled_by_fv, tendon_curve, fiber_damping; all optional) to
+/** Applies an `options:` block (fl_exponent, pe_scaled_by_fv, tendon_curve, fiber_damping, activation_dynamics;
+ *  all optional) to
  *  `curves`: the muscle-set file's own block, and a model file's `muscles: options:` override. */
 void applyMuscleOptions(const YamlNode& options, MuscleCurveParameters* curves);
 

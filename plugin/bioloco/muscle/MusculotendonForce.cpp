@@ -37,7 +37,7 @@ class MusculotendonForce::Impl : public SimTK::Force::Custom::Implementation {
     // Element access through Vector::operator[] is not inlined in the packaged Simbody; the subsystem's z
     // block is contiguous, so write through a pointer.
     double* zd = zdot.hasContiguousData() ? zdot.updContiguousScalarData() + z_ : nullptr;
-    const double rates[3] = {(o.excitation - o.activation) / p_.activation_time_constant_s,
+    const double rates[3] = {c_.activation_dynamics ? (o.excitation - o.activation) / p_.activation_time_constant_s : 0.0,
                              o.kin.fiber_velocity_mps / p_.optimal_fiber_length_m, o.metabolic.total_W};
     for (int k = 0; k < 3; ++k) {
       if (zd) zd[k] = rates[k];
@@ -69,7 +69,7 @@ class MusculotendonForce::Impl : public SimTK::Force::Custom::Implementation {
     const double z1 = zv.hasContiguousData() ? zv.getContiguousScalarData()[z_ + 1] : zv[z_ + 1];
     const double uRaw = ex_ ? ex_->getExcitation(s, channel_) : p_.min_excitation;
     o.excitation = std::isfinite(uRaw) ? std::clamp(uRaw, p_.min_excitation, 1.0) : p_.min_excitation;
-    o.activation = std::clamp(z0, p_.min_excitation, 1.0);
+    o.activation = c_.activation_dynamics ? std::clamp(z0, p_.min_excitation, 1.0) : o.excitation;
     double l = p_.referenceLength(), v = 0;
     o.joint_torques_Nm.resize(coords_.size());
     o.moment_arms_m.resize(coords_.size());
@@ -128,7 +128,10 @@ const MusculotendonParameters& MusculotendonForce::getParameters() const { retur
 const MuscleCurveParameters& MusculotendonForce::getCurves() const { return impl().c_; }
 double MusculotendonForce::getMass() const { return impl().mass_; }
 
-double MusculotendonForce::getActivation(const State& s) const { return impl().forces_.getZ(s)[impl().z_]; }
+double MusculotendonForce::getActivation(const State& s) const {
+  // Without activation dynamics (the ablation option) a = u, which needs the excitation (Stage::Time and later).
+  return impl().c_.activation_dynamics ? impl().forces_.getZ(s)[impl().z_] : impl().outputs(s).activation;
+}
 void MusculotendonForce::setActivation(State& s, double a) const { impl().forces_.updZ(s)[impl().z_] = a; }
 double MusculotendonForce::getNormalizedFiberLength(const State& s) const {
   return impl().forces_.getZ(s)[impl().z_ + 1];
