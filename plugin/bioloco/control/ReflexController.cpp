@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "bioloco/control/DelayLine.h"
+#include "bioloco/control/ReflexLaws.h"
 #include "bioloco/core/MassCenter.h"
 
 namespace bioloco {
@@ -26,8 +27,19 @@ constexpr int kSolF = 0, kGasF = 1, kTaL = 2, kAnklePerLeg = 3;
 // contact (10 ms): per leg 0/1
 constexpr int kGroupSize[kNumGroups] = {kHipSignals, 2 * kKneePerLeg, 2 * kAnklePerLeg, 2};
 
-inline double pos(double x) { return x > 0 ? x : 0; }
-inline double neg(double x) { return x < 0 ? x : 0; }
+// The MuscleType of each ReflexRole (the same names), looked up once.
+int typeOf(ReflexRole r) {
+  static const std::array<int, kNumReflexRoles> types = [] {
+    std::array<int, kNumReflexRoles> t{};
+    for (ReflexRole role : kReflexRoles) {
+      MuscleType m = MuscleType::GLU;
+      parseMuscleType(toString(role), &m);
+      t[static_cast<int>(role)] = static_cast<int>(m);
+    }
+    return t;
+  }();
+  return types[static_cast<int>(r)];
+}
 
 }  // namespace
 
@@ -146,30 +158,12 @@ class ReflexController::Impl : public SimTK::Force::Custom::Implementation, publ
     return cs.delays[group].sample(slot, t - delay_[group]);
   }
 
-  // ---- Phase machine, one tick at time t ----
+  // ---- Phase machine, one tick at time t (ReflexLaws.h: advanceLegPhase) ----
   void step(ReflexControllerState& cs, double t) const {
     for (int leg = 0; leg < 2; ++leg) {
-      ReflexLegState& me = cs.legs[leg];
-      const ReflexLegState& other = cs.legs[1 - leg];
       const bool c = delayed(cs, kContactGroup, leg, t) > 0.5;
       const double dt = cs.delays[kHipGroup].sample(leg * kHipPerLeg + kDtilde, t);  // undelayed, at the tick
-      if (isStance(me.phase)) {
-        if (!c) {
-          me.phase = GaitPhase::Swing;
-          me.phase_start_time_s = t;
-          me.theta_lto_rad = delayed(cs, kHipGroup, kTrunk, t);
-        } else if (me.phase == GaitPhase::Stance &&
-                   (dt > p_.d_SI || (isStance(other.phase) && other.phase_start_time_s > me.phase_start_time_s))) {
-          me.phase = GaitPhase::SwingInitiation;
-        }
-      } else {
-        if (c) {
-          me.phase = GaitPhase::Stance;
-          me.phase_start_time_s = t;
-        } else if (me.phase == GaitPhase::Swing && dt < p_.d_SP) {
-          me.phase = GaitPhase::StancePreparation;
-        }
-      }
+      advanceLegPhase(p_, cs.legs[leg], cs.legs[1 - leg], c, dt, delayed(cs, kHipGroup, kTrunk, t), t);
     }
   }
 
@@ -189,68 +183,46 @@ class ReflexController::Impl : public SimTK::Force::Custom::Implementation, publ
     return u;
   }
 
-  void legExcitations(const ReflexControllerState& cs, int leg, double t, double* u) const {
+  /** The delayed signals of one leg's laws at time t. */
+  ReflexLegSignals signals(const ReflexControllerState& cs, int leg, double t) const {
     const int h = leg * kHipPerLeg, k = leg * kKneePerLeg, an = leg * kAnklePerLeg;
-    auto at = [&](MuscleType m) -> double& { return u[int(m)]; };
-    using M = MuscleType;
+    ReflexLegSignals x;
+    x.F_SOL = delayed(cs, kAnkleGroup, an + kSolF, t);
+    x.F_GAS = delayed(cs, kAnkleGroup, an + kGasF, t);
+    x.l_TA = delayed(cs, kAnkleGroup, an + kTaL, t);
+    x.F_VAS = delayed(cs, kKneeGroup, k + kVasF, t);
+    x.knee_flexion_rad = delayed(cs, kKneeGroup, k + kKneeFlex, t);
+    x.knee_flexion_rate_rad_per_s = delayed(cs, kKneeGroup, k + kKneeFlexRate, t);
+    x.F_HAM = delayed(cs, kHipGroup, h + kHamF, t);
+    x.F_GLU = delayed(cs, kHipGroup, h + kGluF, t);
+    x.l_HFL = delayed(cs, kHipGroup, h + kHflL, t);
+    x.l_HAM = delayed(cs, kHipGroup, h + kHamL, t);
+    x.hip_flexion_rad = delayed(cs, kHipGroup, h + kHipFlex, t);
+    x.hip_flexion_rate_rad_per_s = delayed(cs, kHipGroup, h + kHipFlexRate, t);
+    x.Theta_rad = delayed(cs, kHipGroup, kTrunk, t);
+    x.Theta_rate_rad_per_s = delayed(cs, kHipGroup, kTrunkRate, t);
+    // SIMBICON d: the other (stance) leg's d̃, back in metres.
+    x.stance_ankle_com_distance_m = delayed(cs, kHipGroup, (1 - leg) * kHipPerLeg + kDtilde, t) * w_.leg_length_m;
+    x.com_velocity_mps = delayed(cs, kHipGroup, kComVelocity, t);
+    return x;
+  }
+
+  /** The laws of ReflexLaws.h for one leg: u in MuscleType order. */
+  void legExcitations(const ReflexControllerState& cs, int leg, double t, double* u) const {
     const ReflexLegState& me = cs.legs[leg];
     const ReflexLegState& other = cs.legs[1 - leg];
-    const double Theta = delayed(cs, kHipGroup, kTrunk, t);
-    const double ThetaRate = delayed(cs, kHipGroup, kTrunkRate, t);
-
-    if (isStance(me.phase)) {
-      for (int i = 0; i < kNumMuscleTypes; ++i) u[i] = p_.p[i];
-      const double fSol = delayed(cs, kAnkleGroup, an + kSolF, t);
-      at(M::SOL) += p_.G_SOL * fSol;
-      at(M::TA) += p_.G_TA * pos(delayed(cs, kAnkleGroup, an + kTaL, t) - p_.H_TA) - p_.G_SOL_TA * fSol;
-      at(M::GAS) += p_.G_GAS * delayed(cs, kAnkleGroup, an + kGasF, t);
-      at(M::VAS) += p_.G_VAS * delayed(cs, kKneeGroup, k + kVasF, t);
-      const double knee = delayed(cs, kKneeGroup, k + kKneeFlex, t);
-      const double kneeRate = delayed(cs, kKneeGroup, k + kKneeFlexRate, t);
-      if (kneeRate < 0) at(M::VAS) += p_.k_theta * neg(knee - p_.theta_k_off_rad);
-      const bool lead = !isStance(other.phase) || me.phase_start_time_s >= other.phase_start_time_s;
-      if (lead) {
-        auto pd = [&](const PdLaw& l) { return l.K_per_rad * (Theta - l.target_rad) + l.D_s_per_rad * ThetaRate; };
-        at(M::HAM) += pos(pd(p_.trunk_HAM));
-        at(M::GLU) += pos(pd(p_.trunk_GLU));
-        at(M::HFL) += -neg(pd(p_.trunk_HFL));
-      }
-      if (me.phase == GaitPhase::SwingInitiation) {
-        at(M::VAS) -= p_.s[int(M::VAS)];
-        at(M::RF) += p_.s[int(M::RF)];
-        at(M::GLU) -= p_.s[int(M::GLU)];
-        at(M::HFL) += p_.s[int(M::HFL)];
-      }
-      return;
-    }
-    for (int i = 0; i < kNumMuscleTypes; ++i) u[i] = p_.q[i];
-    at(M::TA) += p_.G_TA_swing * pos(delayed(cs, kAnkleGroup, an + kTaL, t) - p_.H_TA_swing);
-    at(M::HAM) += p_.G_HAM * delayed(cs, kHipGroup, h + kHamF, t);
-    const double gluSwing = p_.G_GLU * delayed(cs, kHipGroup, h + kGluF, t);
-    const double hflSwing = p_.G_HFL * pos(delayed(cs, kHipGroup, h + kHflL, t) - p_.H_HFL) -
-                            p_.G_HAM_HFL * pos(delayed(cs, kHipGroup, h + kHamL, t) - p_.H_HAM) +
-                            p_.k_Theta * (me.theta_lto_rad - p_.trunk_HFL.target_rad);
-    if (me.phase != GaitPhase::StancePreparation) {
-      at(M::GLU) += gluSwing;
-      at(M::HFL) += hflSwing;
-      return;
-    }
-    // Stance preparation: hip PD toward the SIMBICON target, knee PD toward its target.
-    double hip = delayed(cs, kHipGroup, h + kHipFlex, t);
-    double hipRate = delayed(cs, kHipGroup, h + kHipFlexRate, t);
-    if (p_.hip_target_global) hip -= Theta, hipRate -= ThetaRate;
-    const double dist = delayed(cs, kHipGroup, (1 - leg) * kHipPerLeg + kDtilde, t) * w_.leg_length_m;
-    const double vel = delayed(cs, kHipGroup, kComVelocity, t);
-    const double target = p_.theta_h0_rad + p_.c_d * dist + p_.c_v * vel;
-    const double e = hip - target;
-    const double glu = pos(p_.sp_GLU.K_per_rad * e + p_.sp_GLU.D_s_per_rad * hipRate);
-    const double hfl = -neg(p_.sp_HFL.K_per_rad * e + p_.sp_HFL.D_s_per_rad * hipRate);
-    const double knee = delayed(cs, kKneeGroup, k + kKneeFlex, t);
-    const double kneeRate = delayed(cs, kKneeGroup, k + kKneeFlexRate, t);
-    const double vas = pos(p_.sp_VAS.K_per_rad * (knee - p_.sp_VAS.target_rad) + p_.sp_VAS.D_s_per_rad * kneeRate);
-    at(M::GLU) += glu + (p_.sp_replaces ? 0.0 : gluSwing);
-    at(M::HFL) += hfl + (p_.sp_replaces ? 0.0 : hflSwing);
-    at(M::VAS) += vas;
+    auto byRole = [](const std::array<double, kNumMuscleTypes>& a) {
+      ReflexRoleValues v;
+      for (ReflexRole r : kReflexRoles) at(v, r) = a[typeOf(r)];
+      return v;
+    };
+    const ReflexLegSignals x = signals(cs, leg, t);
+    const ReflexRoleValues roles =
+        isStance(me.phase)
+            ? stanceExcitations(p_, byRole(p_.p), byRole(p_.s), x, isLeadLeg(me, other),
+                                me.phase == GaitPhase::SwingInitiation)
+            : swingExcitations(p_, byRole(p_.q), x, me.theta_lto_rad, me.phase == GaitPhase::StancePreparation);
+    for (ReflexRole r : kReflexRoles) u[typeOf(r)] = at(roles, r);
   }
 
   double getExcitation(const State& s, int channel) const override {

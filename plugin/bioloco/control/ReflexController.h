@@ -4,7 +4,8 @@
  *
  * It is a force element that applies no force: it owns the controller's state in the Simbody State — one
  * auto-update discrete variable holding the delay lines of all sensed signals (DelayLine, 2400 Hz grid) and
- * the per-leg phase machine — and it is the ExcitationSource of the 16 MTUs. Each accepted integrator step
+ * the per-leg phase machine — and it is the ExcitationSource of the 16 MTUs. The laws themselves are in
+ * ReflexLaws.h. Each accepted integrator step
  * appends the sensed signals (MTU forces and fiber lengths, knee and hip angles, trunk orientation Θ, foot
  * contact, d̃) and advances the phase machine tick by tick; the update is swapped in by Simbody's TimeStepper
  * at the start of the next step, so trial and rejected steps leave no trace.
@@ -23,6 +24,7 @@
 
 #include "bioloco/control/GaitPhase.h"
 #include "bioloco/control/ReflexControllerParameters.h"
+#include "bioloco/control/ReflexLegState.h"
 #include "bioloco/core/JointCoordinate.h"
 #include "bioloco/muscle/ExcitationSource.h"
 #include "bioloco/muscle/MusculotendonForce.h"
@@ -56,13 +58,6 @@ struct ReflexControllerWiring {
   double leg_length_m = 1.0;
   /** Ground height (m) for contact sensing. */
   double ground_height_m = 0.0;
-};
-
-/** Per-leg controller state, part of the discrete state. */
-struct ReflexLegState {
-  GaitPhase phase = GaitPhase::Swing;
-  double phase_start_time_s = 0;   ///< when the current stance or swing began
-  double theta_lto_rad = 0;        ///< Θ held at the start of swing (lift-off)
 };
 
 class ReflexController : public CustomForceHandle {
