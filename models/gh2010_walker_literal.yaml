@@ -110,8 +110,19 @@ contact:
 muscles:
   set: muscles/gh2010.yaml
   legs:
-    - {suffix: _r, joints: {hip: hip_r, knee: knee_r, ankle: ankle_r}}
-    - {suffix: _l, joints: {hip: hip_l, knee: knee_l, ankle: ankle_l}}
+    - {suffix: _r, joints: {hip: hip_r, knee: knee_r, ankle: ankle_r}, foot: foot_r}
+    - {suffix: _l, joints: {hip: hip_l, knee: knee_l, ankle: ankle_l}, foot: foot_l}
+
+# What the reflex controller senses on the body (Wang et al. 2012 §4; Geyer & Herr 2010, sensors):
+# the trunk lean Theta points from the hip joint centre (theta_base; GH2010: the mean hip position, which
+# is this point in a planar model) to the HAT CoM; the head point is 0.7 m above the hip, twice the HAT CoM height,
+# within the 0.8 m HAT [inferred]; d~ = (x_CoM - x_ankle)/leg length, leg length = thigh + shank = 0.5 + 0.5 m [code].
+# Each leg's `foot` senses ground contact at its contact points (heel or ball, GH2010).
+gait:
+  trunk_body: hat
+  theta_base: {body: hat, station_m: [0, 0, 0]}
+  head_station_m: [0, 0.7, 0]
+  leg_length_m: 1.0
 
 # GH2010 soft joint limits [code + mdl] (geyer_herr_2010.md §1.2), inner angles.
 soft_limits:

@@ -8,6 +8,7 @@
 #include <iterator>
 #include <vector>
 
+#include "../support/TestFiles.h"
 #include "bioloco/io/InputError.h"
 #include "bioloco/core/MassCenter.h"
 #include "bioloco/model/ModelDescription.h"
@@ -370,6 +371,79 @@ TEST(GroundContact, ContactStateSurvivesALooseIntegratorDeterministically) {
   EXPECT_EQ(a.mode, b.mode);
   for (std::size_t i = 0; i < a.anchor_m.size(); ++i) EXPECT_EQ(a.anchor_m[i], b.anchor_m[i]);
   EXPECT_NEAR(box.x(runs[0]), 1.0 / (2 * kMuSlide * kG), 5e-3);
+}
+
+}  // namespace
+}  // namespace bioloco
+
+// ---------------------------------------------------------------------------------------------------------
+// The gait: block and the legs' feet (what a gait controller senses; docs/model_format.md).
+
+namespace bioloco {
+namespace {
+
+std::string walkerText() { return test::readFile(sourcePath("models/gh2010_walker.yaml")); }
+
+std::string walkerErrorOf(const std::string& text) {
+  try {
+    parseModelDescription(text, "bad.yaml", sourcePath("models"));
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::size_t lineOf(const std::string& text, const std::string& what) {
+  const auto pos = text.find(what);
+  return pos == std::string::npos ? 0 : 1 + std::count(text.begin(), text.begin() + pos, '\n');
+}
+
+TEST(ModelBuilder, ShippedWalkersDeclareTheirGaitBodiesAndFeet) {
+  for (const char* file : {"models/gh2010_walker.yaml", "models/gh2010_walker_literal.yaml"}) {
+    const ModelDescription d = loadModelDescription(sourcePath(file));
+    ASSERT_TRUE(d.gait.has_value()) << file;
+    EXPECT_EQ(d.gait->trunk_body, "hat");
+    EXPECT_EQ(d.gait->theta_base_body, "hat");
+    EXPECT_EQ(d.gait->theta_base_station_m, (std::array<double, 3>{0, 0, 0}));
+    EXPECT_EQ(d.gait->head_station_m, (std::array<double, 3>{0, 0.7, 0}));
+    EXPECT_EQ(d.gait->leg_length_m, 1.0);
+    ASSERT_EQ(d.legs.size(), 2u);
+    EXPECT_EQ(d.legs[0].foot, "foot_r");
+    EXPECT_EQ(d.legs[1].foot, "foot_l");
+  }
+}
+
+TEST(ModelBuilder, UnknownFootBodyNamesFileLineAndKey) {
+  std::string text = walkerText();
+  text.replace(text.find("foot: foot_l}"), 13, "foot: toe_l}");
+  const std::string e = walkerErrorOf(text);
+  EXPECT_NE(e.find("bad.yaml:" + std::to_string(lineOf(text, "foot: toe_l")) + ":"), std::string::npos) << e;
+  EXPECT_NE(e.find("key 'muscles.legs[1].foot'"), std::string::npos) << e;
+  EXPECT_NE(e.find("unknown body 'toe_l'"), std::string::npos) << e;
+}
+
+TEST(ModelBuilder, FootWithoutContactPointsIsAnError) {
+  std::string text = walkerText();
+  text.replace(text.find("foot: foot_l}"), 13, "foot: shank_l}");
+  const std::string e = walkerErrorOf(text);
+  EXPECT_NE(e.find("key 'muscles.legs[1].foot'"), std::string::npos) << e;
+  EXPECT_NE(e.find("'shank_l' has no contact points"), std::string::npos) << e;
+}
+
+TEST(ModelBuilder, GaitBlockNamesFileLineAndKey) {
+  std::string text = walkerText();
+  text.replace(text.find("trunk_body: hat"), 15, "trunk_body: torso");
+  std::string e = walkerErrorOf(text);
+  EXPECT_NE(e.find("bad.yaml:" + std::to_string(lineOf(text, "trunk_body: torso")) + ":"), std::string::npos) << e;
+  EXPECT_NE(e.find("key 'gait.trunk_body': unknown body 'torso'"), std::string::npos) << e;
+  text = walkerText();
+  text.replace(text.find("leg_length_m: 1.0"), 17, "leg_length_m: 0");
+  e = walkerErrorOf(text);
+  EXPECT_NE(e.find("key 'gait.leg_length_m'"), std::string::npos) << e;
+  text = walkerText();
+  text.replace(text.find("  head_station_m: [0, 0.7, 0]\n"), 30, "");
+  e = walkerErrorOf(text);
+  EXPECT_NE(e.find("missing required key 'head_station_m'"), std::string::npos) << e;
 }
 
 }  // namespace

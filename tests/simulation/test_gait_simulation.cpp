@@ -82,9 +82,11 @@ TEST(GaitSimulation, UnknownInitialCoordinateNamesFileAndKey) {
 TEST(GaitSimulation, ModelWithoutAMuscleTheControllerNeedsIsAnInputError) {
   std::string text = read(src("models/gh2010_walker.yaml"));
   text.replace(text.find("set: muscles/gh2010.yaml"), 24, "set: " + src("models/muscles/gh2010.yaml"));
-  const auto pos = text.find("{suffix: _l, joints: {hip: hip_l, knee: knee_l, ankle: ankle_l}}");
+  const std::string left = "{suffix: _l, joints: {hip: hip_l, knee: knee_l, ankle: ankle_l}, foot: foot_l}";
+  const auto pos = text.find(left);
   ASSERT_NE(pos, std::string::npos);
-  text.replace(pos, 64, "{suffix: _l, joints: {hip: hip_l, knee: knee_l, ankle: ankle_l}, muscles: [SOL, TA]}");
+  text.replace(pos, left.size(),
+               "{suffix: _l, joints: {hip: hip_l, knee: knee_l, ankle: ankle_l}, foot: foot_l, muscles: [SOL, TA]}");
   const std::string path = tmpDir("missing_muscle") + "/model.yaml";
   std::ofstream(path) << text;
   try {

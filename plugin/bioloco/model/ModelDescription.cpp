@@ -120,7 +120,8 @@ void requireUnique(std::set<std::string>& seen, const YamlNode& n, const std::st
 
 ModelDescription parse(const YamlNode& root, const std::string& base_dir) {
   root.expectKeys({"format", "gravity_mps2", "bodies"},
-                  {"name", "source", "coordinates", "contact", "muscles", "soft_limits", "default_pose", "simulation"});
+                  {"name", "source", "coordinates", "contact", "muscles", "soft_limits", "default_pose", "simulation",
+                   "gait"});
   root.expectFormat("bioloco-model/1");
   ModelDescription d;
   d.name = root.getString("name", "");
@@ -149,6 +150,25 @@ ModelDescription parse(const YamlNode& root, const std::string& base_dir) {
     if (body.parent != "ground" && !d.findBody(body.parent))
       throw b["parent"].error("unknown parent '" + body.parent + "' (parents must be listed before children)");
     d.bodies.push_back(body);
+  }
+
+  // Gait sensing.
+  if (root.has("gait")) {
+    const YamlNode g = root["gait"];
+    g.expectKeys({"trunk_body", "theta_base", "head_station_m", "leg_length_m"});
+    GaitDescription gait;
+    gait.location = g.location();
+    gait.trunk_body = g.getString("trunk_body");
+    if (!d.findBody(gait.trunk_body)) throw g["trunk_body"].error("unknown body '" + gait.trunk_body + "'");
+    const YamlNode base = g["theta_base"];
+    base.expectKeys({"body", "station_m"});
+    gait.theta_base_body = base.getString("body");
+    if (gait.theta_base_body != "ground" && !d.findBody(gait.theta_base_body))
+      throw base["body"].error("unknown body '" + gait.theta_base_body + "'");
+    gait.theta_base_station_m = vec3(base["station_m"]);
+    gait.head_station_m = vec3(g["head_station_m"]);
+    gait.leg_length_m = g.getDouble("leg_length_m", Range::positive());
+    d.gait = gait;
   }
 
   // Coordinates.
@@ -206,8 +226,9 @@ ModelDescription parse(const YamlNode& root, const std::string& base_dir) {
     std::set<std::string> suffixes;
     for (std::size_t i = 0; i < legs.size(); ++i) {
       const YamlNode l = legs[i];
-      l.expectKeys({"suffix", "joints"}, {"muscles"});
+      l.expectKeys({"suffix", "joints"}, {"muscles", "foot"});
       LegDescription leg;
+      leg.location = l.location();
       leg.suffix = l.getString("suffix");
       if (!suffixes.insert(leg.suffix).second) throw l["suffix"].error("duplicate suffix '" + leg.suffix + "'");
       const YamlNode joints = l["joints"];
@@ -233,6 +254,15 @@ ModelDescription parse(const YamlNode& root, const std::string& base_dir) {
         }
       } else {
         for (const auto& p : d.muscle_set.muscles) leg.muscles.push_back(p.name);
+      }
+      if (l.has("foot")) {
+        const YamlNode foot = l["foot"];
+        leg.foot = foot.asString();
+        if (!d.findBody(leg.foot)) throw foot.error("unknown body '" + leg.foot + "'");
+        bool touches = false;
+        for (const auto& p : d.contact_points) touches = touches || p.body == leg.foot;
+        if (!touches) throw foot.error("body '" + leg.foot + "' has no contact points (contact.points): a foot senses "
+                                       "ground contact through them");
       }
       for (const std::string& name : leg.muscles)
         for (const auto& att : d.muscle_set.get(name).joints)

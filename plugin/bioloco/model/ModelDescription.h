@@ -86,6 +86,26 @@ struct LegDescription {
   std::string suffix;
   std::map<std::string, std::string> joints;
   std::vector<std::string> muscles;
+  /** The foot body (optional key `foot`; "" when absent): a gait controller senses this leg's ground contact at
+   *  the contact points on it. */
+  std::string foot;
+  /** "FILE:LINE:COLUMN" of the leg's entry, for errors found when a controller is wired to the model. */
+  std::string location;
+};
+
+/** The model file's `gait:` block: what a gait controller senses on the body (Wang et al. 2012 §4; GH2010). */
+struct GaitDescription {
+  /** The upper body: the trunk lean Θ points from the base station to its centre of mass; the head is on it. */
+  std::string trunk_body;
+  /** Θ's base: a station (m) on a body, e.g. the hip joint centre on the HAT (GH2010: the mean hip position). */
+  std::string theta_base_body;
+  std::array<double, 3> theta_base_station_m{0, 0, 0};
+  /** The head point on `trunk_body` (m), for head-stability terms. */
+  std::array<double, 3> head_station_m{0, 0, 0};
+  /** Leg length (m) normalizing the COM–ankle distance, d̃ = d / leg length (§4). */
+  double leg_length_m = 0;
+  /** "FILE:LINE:COLUMN" of the block. */
+  std::string location;
 };
 
 struct SoftLimitDescription {
@@ -116,6 +136,7 @@ struct ModelDescription {
   std::vector<LegDescription> legs;
   std::vector<SoftLimitDescription> soft_limits;
   std::optional<IntegratorHint> integrator_hint;  ///< the `simulation:` block, if any
+  std::optional<GaitDescription> gait;            ///< the `gait:` block, if any
   /** Default pose: coordinate name → value (inner angle in rad, or m). Unlisted coordinates keep q = 0. */
   std::map<std::string, double> default_pose;
 
