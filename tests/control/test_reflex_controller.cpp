@@ -5,6 +5,7 @@
 
 #include "../muscle/LegRig.h"
 #include "bioloco/control/ReflexController.h"
+#include "bioloco/control/ReflexControllerWiring.h"
 #include "bioloco/io/InputError.h"
 #include "bioloco/muscle/MusculotendonEquilibrium.h"
 
@@ -22,26 +23,57 @@ TEST(ReflexControllerParameters, ShippedGh2010FileLoadsWithPaperNames) {
   const auto p = loadReflexControllerParameters(test::modelPath("models/controllers/gh2010_walk.yaml"));
   EXPECT_EQ(p.G_SOL, 1.2);
   EXPECT_EQ(p.G_SOL_TA, 0.4);
-  EXPECT_EQ(p.p[int(MuscleType::VAS)], 0.08);
-  EXPECT_EQ(p.s[int(MuscleType::GLU)], 0.25);
+  EXPECT_EQ(*p.p.find("VAS"), 0.08);
+  EXPECT_EQ(*p.s.find("GLU"), 0.25);
+  EXPECT_EQ(p.p.entries().size(), 8u);
+  EXPECT_EQ(p.p.entries()[0].muscle, "SOL");  // file order
   EXPECT_NEAR(p.trunk_HFL.target_rad, 6 * M_PI / 180, 1e-12);
   EXPECT_EQ(p.delay_ankle_s, 0.020);
   EXPECT_EQ(p.G_HAM_HFL, 4.0);
 }
 
-TEST(ReflexControllerParameters, UnknownMuscleNameListsKnownOnes) {
+TEST(ReflexControllerParameters, UnknownMuscleNameIsReportedAtItsPlaceWhenWired) {
+  // A controller file is read without its model: the names of its per-muscle maps are checked against the
+  // model's muscle set when the controller is wired to it.
   std::string text = read(test::modelPath("models/controllers/gh2010_walk.yaml"));
   const auto pos = text.find("SOL: 0.01, TA: 0.01, GAS: 0.01, VAS: 0.08");
   ASSERT_NE(pos, std::string::npos);
   text.replace(pos, 3, "SOLX");
+  const ReflexControllerParameters p = parseReflexControllerParameters(text, "ctrl.yaml");
+  const ModelDescription model = loadModelDescription(test::modelPath("models/gh2010_walker.yaml"));
   try {
-    parseReflexControllerParameters(text, "ctrl.yaml");
+    checkReflexControllerFits(model, p);
     FAIL();
   } catch (const InputError& e) {
     const std::string m = e.what();
-    EXPECT_NE(m.find("ctrl.yaml:"), std::string::npos) << m;
-    EXPECT_NE(m.find("stance.p.SOLX"), std::string::npos) << m;
-    EXPECT_NE(m.find("GLU, HFL, HAM, RF, VAS, GAS, SOL, TA"), std::string::npos) << m;
+    EXPECT_NE(m.find("ctrl.yaml:23:"), std::string::npos) << m;  // the value's line and column
+    EXPECT_NE(m.find("key 'stance.p.SOLX'"), std::string::npos) << m;
+    EXPECT_NE(m.find("did you mean 'SOL'"), std::string::npos) << m;
+    EXPECT_NE(m.find("known: SOL, TA, GAS, VAS, HAM, GLU, HFL, RF"), std::string::npos) << m;  // muscle-set order
+  }
+}
+
+TEST(ReflexControllerParameters, MissingPerMuscleValuesNameTheMapAndTheMuscle) {
+  const ModelDescription model = loadModelDescription(test::modelPath("models/gh2010_walker.yaml"));
+  std::string text = read(test::modelPath("models/controllers/gh2010_walk.yaml"));
+  const auto pos = text.find(", RF: 0.01, GLU: 0.01, HFL: 0.01}");  // swing.q
+  ASSERT_NE(pos, std::string::npos);
+  text.replace(pos, 10, "");
+  try {
+    checkReflexControllerFits(model, parseReflexControllerParameters(text, "ctrl.yaml"));
+    FAIL();
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("ctrl.yaml:40:"), std::string::npos) << m;
+    EXPECT_NE(m.find("key 'swing.q': no value for muscle 'RF'"), std::string::npos) << m;
+  }
+  text = read(test::modelPath("models/controllers/gh2010_walk.yaml"));
+  text.replace(text.find("s: {VAS: 0.0, RF: 0.0, "), 23, "s: {VAS: 0.0, ");
+  try {
+    checkReflexControllerFits(model, parseReflexControllerParameters(text, "ctrl.yaml"));
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("key 'stance.s': no value for muscle 'RF'"), std::string::npos) << e.what();
   }
 }
 
@@ -87,20 +119,21 @@ struct TwoLegRig {
       L.c["knee"] = JointCoordinate("knee", L.shank, 0, SimTK::Pi, +1);
       L.c["ankle"] = JointCoordinate("ankle", L.foot, 0, SimTK::Pi / 2, -1);
       ReflexLegWiring& lw = w.legs[l];
-      for (int i = 0; i < kNumMuscleTypes; ++i) {
-        const auto& m = set.get(toString(static_cast<MuscleType>(i)));
+      for (const auto& m : set.muscles) {  // channels 0-7 right, 8-15 left, muscle-set order
         std::vector<JointCoordinate> c;
         for (const auto& j : m.joints) c.push_back(L.c.at(j.joint));
-        mtus.push_back(std::make_unique<MusculotendonForce>(forces, matter, m, set.curves, met, c, &forward,
-                                                            ReflexController::channel(l, static_cast<MuscleType>(i))));
-        lw.mtus[i] = mtus.back().get();
-        lw.channels[i] = ReflexController::channel(l, static_cast<MuscleType>(i));
+        const int channel = static_cast<int>(mtus.size());
+        mtus.push_back(std::make_unique<MusculotendonForce>(forces, matter, m, set.curves, met, c, &forward, channel));
+        lw.mtus.push_back(mtus.back().get());
+        lw.channels.push_back(channel);
+        lw.types.push_back(m.name);
       }
+      lw.resolveRoles();
       lw.hip = L.c["hip"];
       lw.knee = L.c["knee"];
       lw.ankle = L.c["ankle"];
       lw.ankle_body = L.foot.getMobilizedBodyIndex();
-      lw.contact_stations = {{L.foot.getMobilizedBodyIndex(), SimTK::Vec3(0.15, 0, 0)}};
+      lw.contact_stations = {{L.foot.getMobilizedBodyIndex(), SimTK::Vec3(0.15, 0, 0), 0.0}};
     }
     const auto p = loadReflexControllerParameters(test::modelPath("models/controllers/gh2010_walk.yaml"));
     controller = std::make_unique<ReflexController>(forces, matter, w, p);
@@ -109,6 +142,16 @@ struct TwoLegRig {
     SimTK::Motion::Sinusoid(legs[0].shank, SimTK::Motion::Position, 20 * SimTK::Pi / 180, 2 * SimTK::Pi * 2,
                             -30 * SimTK::Pi / 180 + 0.0);
     system.realizeTopology();
+  }
+
+  /** The MTU of muscle-set type `type` on `leg`. */
+  const MusculotendonForce& mtu(int leg, const std::string& type) const {
+    for (std::size_t k = 0; k < set.muscles.size(); ++k)
+      if (set.muscles[k].name == type) return *mtus[leg * set.muscles.size() + k];
+    throw std::out_of_range(type);
+  }
+  double u(const SimTK::State& s, int leg, ReflexRole role) const {
+    return controller->getExcitations(s)[controller->excitationIndex(leg, role)];
   }
 
   SimTK::State initialState() {
@@ -141,17 +184,17 @@ Trace run(TwoLegRig& rig, double maxStep, double accuracy) {
   SimTK::TimeStepper ts(rig.system, integ);
   ts.initialize(s);
   Trace tr;
-  const auto& sol = *rig.mtus[int(MuscleType::SOL)];
-  const auto& gas = *rig.mtus[int(MuscleType::GAS)];
+  const auto& sol = rig.mtu(0, "SOL");
+  const auto& gas = rig.mtu(0, "GAS");
   for (int k = 1; k <= 600; ++k) {  // record every 1 ms
     ts.stepTo(k * 1e-3);
     const SimTK::State& st = integ.getState();
     rig.system.realize(st, SimTK::Stage::Velocity);
     tr.t.push_back(st.getTime());
     tr.fSol.push_back(sol.getTendonForce(st) / sol.getParameters().max_isometric_force_N);
-    tr.uSol.push_back(rig.controller->getExcitations(st)[ReflexController::channel(0, MuscleType::SOL)]);
+    tr.uSol.push_back(rig.u(st, 0, ReflexRole::SOL));
     tr.fGas.push_back(gas.getTendonForce(st) / gas.getParameters().max_isometric_force_N);
-    tr.uGas.push_back(rig.controller->getExcitations(st)[ReflexController::channel(0, MuscleType::GAS)]);
+    tr.uGas.push_back(rig.u(st, 0, ReflexRole::GAS));
   }
   return tr;
 }
@@ -171,8 +214,8 @@ TEST(ReflexController, StanceForceFeedbackUsesTheForce20msEarlier) {
   double worstSol = 0, worstGas = 0, range = 0;
   for (std::size_t i = 0; i < tr.t.size(); ++i) {
     if (tr.t[i] < 0.05) continue;
-    const double expectedSol = p.p[int(MuscleType::SOL)] + p.G_SOL * interp(tr.t, tr.fSol, tr.t[i] - 0.020);
-    const double expectedGas = p.p[int(MuscleType::GAS)] + p.G_GAS * interp(tr.t, tr.fGas, tr.t[i] - 0.020);
+    const double expectedSol = *p.p.find("SOL") + p.G_SOL * interp(tr.t, tr.fSol, tr.t[i] - 0.020);
+    const double expectedGas = *p.p.find("GAS") + p.G_GAS * interp(tr.t, tr.fGas, tr.t[i] - 0.020);
     worstSol = std::max(worstSol, std::abs(tr.uSol[i] - expectedSol));
     worstGas = std::max(worstGas, std::abs(tr.uGas[i] - expectedGas));
     range = std::max(range, tr.fGas[i]);
@@ -206,12 +249,14 @@ TEST(ReflexController, FeetInTheAirAreInSwingAndUseSwingLaws) {
   EXPECT_EQ(rig.controller->getPhase(s, 0), GaitPhase::Swing);
   EXPECT_EQ(rig.controller->getPhase(s, 1), GaitPhase::Swing);
   rig.system.realize(s, SimTK::Stage::Velocity);
-  const auto& u = rig.controller->getExcitations(s);
   const auto& p = rig.controller->getParameters();
-  EXPECT_DOUBLE_EQ(u[ReflexController::channel(1, MuscleType::SOL)], p.q[int(MuscleType::SOL)]);
-  const double fHam = rig.mtus[kNumMuscleTypes + int(MuscleType::HAM)]->getTendonForce(s) /
-                      rig.set.get("HAM").max_isometric_force_N;
-  EXPECT_NEAR(u[ReflexController::channel(1, MuscleType::HAM)], p.q[int(MuscleType::HAM)] + p.G_HAM * fHam, 1e-12);
+  EXPECT_DOUBLE_EQ(rig.u(s, 1, ReflexRole::SOL), *p.q.find("SOL"));
+  const double fHam = rig.mtu(1, "HAM").getTendonForce(s) / rig.set.get("HAM").max_isometric_force_N;
+  EXPECT_NEAR(rig.u(s, 1, ReflexRole::HAM), *p.q.find("HAM") + p.G_HAM * fHam, 1e-12);
+  // Every MTU's excitation is reachable by its model channel, and the controller's order follows the wiring.
+  for (int ch = 0; ch < 16; ++ch)
+    EXPECT_EQ(rig.controller->excitationSource().getExcitation(s, ch),
+              rig.controller->getExcitations(s)[(ch / 8) * kMaxReflexMtusPerLeg + ch % 8]);
 }
 
 /** Right-foot contact sensor and phase, sampled every 1 ms for 1.2 s. */

@@ -115,7 +115,7 @@ TEST(ReflexControllerParameterSpace, WriterRoundTripsExactlyWithProvenance) {
   }
   s.parameters.hip_target_global = true;
   s.parameters.sp_replaces = false;
-  s.parameters.s[static_cast<int>(MuscleType::TA)] = 0.3;  // not one of the four listed offsets: still saved
+  s.parameters.s.set("TA", 0.3);  // not one of the four offsets the laws use: still saved
   std::vector<ProvenanceEntry> prov = {{"tool", "test", {}},
                                        {"cost", "12.5", {}},
                                        {"terms", "", {{"speed", "1", {}}, {"note", "a \"quoted\": text", {}}}}};
@@ -123,7 +123,8 @@ TEST(ReflexControllerParameterSpace, WriterRoundTripsExactlyWithProvenance) {
   std::ofstream(path) << writeControllerYaml(s, prov, "round trip\nsecond line");
   const ControllerSetup back = loadControllerSetup(path);
   expectSameSetup(s, back);
-  EXPECT_EQ(back.parameters.s[static_cast<int>(MuscleType::TA)], 0.3);
+  ASSERT_NE(back.parameters.s.find("TA"), nullptr);
+  EXPECT_EQ(*back.parameters.s.find("TA"), 0.3);
   EXPECT_NE(readFile(path).find("provenance:\n  tool: \"test\"\n  cost: 12.5\n  terms:\n    speed: 1\n"),
             std::string::npos)
       << readFile(path);

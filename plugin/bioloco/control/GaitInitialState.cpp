@@ -1,19 +1,9 @@
 #include "bioloco/control/GaitInitialState.h"
 
-#include "bioloco/io/YamlNode.h"
+#include "bioloco/control/ControllerSetup.h"
 
 namespace bioloco {
 
-GaitInitialState loadGaitInitialState(const std::string& path) {
-  const YamlNode root = YamlNode::loadFile(path);
-  GaitInitialState init;
-  if (!root.has("initial_state")) return init;
-  const YamlNode n = root["initial_state"];
-  n.expectKeys({"pelvis_vx_mps", "joints_deg"});
-  init.pelvis_vx_mps = n.getDouble("pelvis_vx_mps", Range::closed(-10, 10));
-  const YamlNode j = n["joints_deg"];
-  for (const auto& k : j.keys()) init.joints_deg[k] = j.getDouble(k, Range::closed(-360, 360));
-  return init;
-}
+GaitInitialState loadGaitInitialState(const std::string& path) { return loadControllerSetup(path).initial_state; }
 
 }  // namespace bioloco

@@ -27,20 +27,6 @@ constexpr int kSolF = 0, kGasF = 1, kTaL = 2, kAnklePerLeg = 3;
 // contact (10 ms): per leg 0/1
 constexpr int kGroupSize[kNumGroups] = {kHipSignals, 2 * kKneePerLeg, 2 * kAnklePerLeg, 2};
 
-// The MuscleType of each ReflexRole (the same names), looked up once.
-int typeOf(ReflexRole r) {
-  static const std::array<int, kNumReflexRoles> types = [] {
-    std::array<int, kNumReflexRoles> t{};
-    for (ReflexRole role : kReflexRoles) {
-      MuscleType m = MuscleType::GLU;
-      parseMuscleType(toString(role), &m);
-      t[static_cast<int>(role)] = static_cast<int>(m);
-    }
-    return t;
-  }();
-  return types[static_cast<int>(r)];
-}
-
 }  // namespace
 
 /** Controller state in the Simbody State. */
@@ -54,15 +40,36 @@ class ReflexController::Impl : public SimTK::Force::Custom::Implementation, publ
   Impl(const SimTK::GeneralForceSubsystem& f, const SimTK::SimbodyMatterSubsystem& m, const ReflexControllerWiring& w,
        const ReflexControllerParameters& p)
       : forces_(f), matter_(m), com_(m), w_(w), p_(p) {
-    for (int leg = 0; leg < 2; ++leg)
-      for (int i = 0; i < kNumMuscleTypes; ++i) {
-        if (!w_.legs[leg].mtus[i]) throw std::invalid_argument("ReflexController: a leg is missing one of its 8 MTUs");
-        const int ch = w_.legs[leg].channels[i];
+    for (int leg = 0; leg < 2; ++leg) {
+      const ReflexLegWiring& L = w_.legs[leg];
+      const int n = static_cast<int>(L.mtus.size());
+      if (n > kMaxReflexMtusPerLeg || static_cast<int>(L.channels.size()) != n || static_cast<int>(L.types.size()) != n)
+        throw std::invalid_argument("ReflexController: a leg's mtus, channels and types differ in size or exceed "
+                                    "kMaxReflexMtusPerLeg");
+      numMtus_[leg] = n;
+      for (int k = 0; k < n; ++k) {
+        if (!L.mtus[k]) throw std::invalid_argument("ReflexController: a leg's MTU is missing");
+        const int ch = L.channels[k];
         if (ch < 0) throw std::invalid_argument("ReflexController: negative excitation channel");
         if (static_cast<int>(channelMap_.size()) <= ch) channelMap_.resize(ch + 1, -1);
         if (channelMap_[ch] >= 0) throw std::invalid_argument("ReflexController: two MTUs share a channel");
-        channelMap_[ch] = leg * kNumMuscleTypes + i;
+        channelMap_[ch] = leg * kMaxReflexMtusPerLeg + k;
+        // The per-muscle parameters, resolved once by the MTU's type.
+        prestim_[leg].stance[k] = p_.p.require(L.types[k], "stance pre-stimulation of every MTU the controller drives");
+        prestim_[leg].swing[k] = p_.q.require(L.types[k], "swing pre-stimulation of every MTU the controller drives");
       }
+      for (ReflexRole r : kReflexRoles) {
+        const int k = L.role_mtus[static_cast<int>(r)];
+        if (k < 0 || k >= n || L.types[k] != toString(r))
+          throw std::invalid_argument(std::string("ReflexController: role ") + toString(r) + " is not wired");
+        at(prestim_[leg].stance_roles, r) = prestim_[leg].stance[k];
+        at(prestim_[leg].swing_roles, r) = prestim_[leg].swing[k];
+        const double* s = p_.s.find(toString(r));
+        at(prestim_[leg].swing_initiation, r) = s ? *s : 0.0;
+      }
+      for (ReflexRole r : {ReflexRole::VAS, ReflexRole::RF, ReflexRole::GLU, ReflexRole::HFL})
+        p_.s.require(toString(r), "the swing-initiation offsets of VAS, RF, GLU, HFL");
+    }
     delay_ = {p_.delay_hip_s, p_.delay_knee_s, p_.delay_ankle_s, p_.delay_contact_s};
     for (int g = 0; g < kNumGroups; ++g) proto_.delays[g] = DelayLine(kGroupSize[g], 1.0 / p_.sample_rate_Hz, delay_[g]);
   }
@@ -74,7 +81,7 @@ class ReflexController::Impl : public SimTK::Force::Custom::Implementation, publ
                                                      new SimTK::Value<ReflexControllerState>(proto_),
                                                      SimTK::Stage::Velocity);
     uCache_ = forces_.allocateLazyCacheEntry(s, SimTK::Stage::Position,
-                                             new SimTK::Value<std::array<double, 2 * kNumMuscleTypes>>());
+                                             new SimTK::Value<ReflexExcitations>(ReflexExcitations{}));
   }
   void calcForce(const State&, SimTK::Vector_<SimTK::SpatialVec>&, SimTK::Vector_<SimTK::Vec3>&,
                  SimTK::Vector&) const override {}
@@ -115,22 +122,23 @@ class ReflexController::Impl : public SimTK::Force::Custom::Implementation, publ
     return (com[0] - ankle[0]) / w_.leg_length_m;
   }
   bool contact(const State& s, int leg) const {
-    for (const auto& [body, station] : w_.legs[leg].contact_stations)
-      if (matter_.getMobilizedBody(body).findStationLocationInGround(s, station)[1] <=
-          w_.ground_height_m + w_.legs[leg].contact_radius_m)
+    for (const ReflexContactStation& c : w_.legs[leg].contact_stations)
+      if (matter_.getMobilizedBody(c.body).findStationLocationInGround(s, c.station_m)[1] <=
+          w_.ground_height_m + c.radius_m)
         return true;
     return false;
   }
   using Signals = std::array<std::array<double, kHipSignals>, kNumGroups>;
   void sense(const State& s, Signals& x) const {
-    using M = MuscleType;
+    using M = ReflexRole;
     const SimTK::Vec3 com = com_.location(s);
     for (int leg = 0; leg < 2; ++leg) {
       const ReflexLegWiring& L = w_.legs[leg];
+      auto mtu = [&](M m) { return L.mtus[L.role_mtus[static_cast<int>(m)]]; };
       auto F = [&](M m) {
-        return L.mtus[int(m)]->getOutputs(s).kin.tendon_force_N / L.mtus[int(m)]->getParameters().max_isometric_force_N;
+        return mtu(m)->getOutputs(s).kin.tendon_force_N / mtu(m)->getParameters().max_isometric_force_N;
       };
-      auto l = [&](M m) { return L.mtus[int(m)]->getOutputs(s).kin.normalized_fiber_length; };
+      auto l = [&](M m) { return mtu(m)->getOutputs(s).kin.normalized_fiber_length; };
       double* h = &x[kHipGroup][leg * kHipPerLeg];
       h[kHamF] = F(M::HAM);
       h[kGluF] = F(M::GLU);
@@ -171,14 +179,12 @@ class ReflexController::Impl : public SimTK::Force::Custom::Implementation, publ
   const ReflexControllerState& current(const State& s) const {
     return stateValue<ReflexControllerState>(forces_.getDiscreteVariable(s, dv_));
   }
-  const std::array<double, 2 * kNumMuscleTypes>& excitations(const State& s) const {
-    using Arr = std::array<double, 2 * kNumMuscleTypes>;
-    if (forces_.isCacheValueRealized(s, uCache_))
-      return stateValue<Arr>(forces_.getCacheEntry(s, uCache_));
-    Arr& u = updStateValue<Arr>(forces_.updCacheEntry(s, uCache_));
+  const ReflexExcitations& excitations(const State& s) const {
+    if (forces_.isCacheValueRealized(s, uCache_)) return stateValue<ReflexExcitations>(forces_.getCacheEntry(s, uCache_));
+    ReflexExcitations& u = updStateValue<ReflexExcitations>(forces_.updCacheEntry(s, uCache_));
     const ReflexControllerState& cs = current(s);
     const double t = s.getTime();
-    for (int leg = 0; leg < 2; ++leg) legExcitations(cs, leg, t, &u[leg * kNumMuscleTypes]);
+    for (int leg = 0; leg < 2; ++leg) legExcitations(cs, leg, t, &u[leg * kMaxReflexMtusPerLeg]);
     forces_.markCacheValueRealized(s, uCache_);
     return u;
   }
@@ -207,22 +213,22 @@ class ReflexController::Impl : public SimTK::Force::Custom::Implementation, publ
     return x;
   }
 
-  /** The laws of ReflexLaws.h for one leg: u in MuscleType order. */
+  /** Every MTU of the leg gets its pre-stimulation (p in stance, q in swing); the eight role MTUs then get
+   *  their laws (ReflexLaws.h). */
   void legExcitations(const ReflexControllerState& cs, int leg, double t, double* u) const {
     const ReflexLegState& me = cs.legs[leg];
     const ReflexLegState& other = cs.legs[1 - leg];
-    auto byRole = [](const std::array<double, kNumMuscleTypes>& a) {
-      ReflexRoleValues v;
-      for (ReflexRole r : kReflexRoles) at(v, r) = a[typeOf(r)];
-      return v;
-    };
+    const LegPrestimulation& pre = prestim_[leg];
     const ReflexLegSignals x = signals(cs, leg, t);
+    const bool stance = isStance(me.phase);
+    const std::array<double, kMaxReflexMtusPerLeg>& base = stance ? pre.stance : pre.swing;
+    for (int k = 0; k < numMtus_[leg]; ++k) u[k] = base[k];
     const ReflexRoleValues roles =
-        isStance(me.phase)
-            ? stanceExcitations(p_, byRole(p_.p), byRole(p_.s), x, isLeadLeg(me, other),
-                                me.phase == GaitPhase::SwingInitiation)
-            : swingExcitations(p_, byRole(p_.q), x, me.theta_lto_rad, me.phase == GaitPhase::StancePreparation);
-    for (ReflexRole r : kReflexRoles) u[typeOf(r)] = at(roles, r);
+        stance ? stanceExcitations(p_, pre.stance_roles, pre.swing_initiation, x, isLeadLeg(me, other),
+                                   me.phase == GaitPhase::SwingInitiation)
+               : swingExcitations(p_, pre.swing_roles, x, me.theta_lto_rad, me.phase == GaitPhase::StancePreparation);
+    const ReflexLegWiring& L = w_.legs[leg];
+    for (int r = 0; r < kNumReflexRoles; ++r) u[L.role_mtus[r]] = roles[r];
   }
 
   double getExcitation(const State& s, int channel) const override {
@@ -255,6 +261,13 @@ class ReflexController::Impl : public SimTK::Force::Custom::Implementation, publ
   ReflexControllerState proto_;
   std::array<double, kNumGroups> delay_{};
   std::vector<int> channelMap_;  // model channel → controller index
+  /** The per-muscle parameters of one leg, resolved once: by MTU position, and by role. */
+  struct LegPrestimulation {
+    std::array<double, kMaxReflexMtusPerLeg> stance{}, swing{};   // p_m, q_m
+    ReflexRoleValues stance_roles{}, swing_roles{}, swing_initiation{};  // p, q, s by role
+  };
+  std::array<LegPrestimulation, 2> prestim_{};
+  std::array<int, 2> numMtus_{};
   mutable SimTK::DiscreteVariableIndex dv_;
   mutable SimTK::CacheEntryIndex uCache_;
 };
@@ -280,9 +293,11 @@ const ReflexLegState& ReflexController::getLegState(const State& s, int leg) con
 double ReflexController::getTrunkLean(const State& s) const { return impl().trunkLean(s, nullptr); }
 double ReflexController::getNormalizedComAnkleDistance(const State& s, int leg) const { return impl().dTilde(s, leg); }
 bool ReflexController::isFootInContact(const State& s, int leg) const { return impl().contact(s, leg); }
-const std::array<double, 2 * kNumMuscleTypes>& ReflexController::getExcitations(const State& s) const {
-  return impl().excitations(s);
-}
+const ReflexExcitations& ReflexController::getExcitations(const State& s) const { return impl().excitations(s); }
 const ReflexControllerParameters& ReflexController::getParameters() const { return impl().p_; }
+const ReflexControllerWiring& ReflexController::getWiring() const { return impl().w_; }
+int ReflexController::excitationIndex(int leg, ReflexRole role) const {
+  return leg * kMaxReflexMtusPerLeg + impl().w_.legs.at(leg).role_mtus[static_cast<int>(role)];
+}
 
 }  // namespace bioloco

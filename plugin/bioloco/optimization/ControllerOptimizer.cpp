@@ -13,6 +13,7 @@
 #include <sstream>
 #include <thread>
 
+#include "bioloco/control/ReflexControllerWiring.h"
 #include "bioloco/io/AtomicFile.h"
 #include "bioloco/io/InputError.h"
 #include "bioloco/io/YamlNode.h"
@@ -211,6 +212,7 @@ ControllerOptimizer::ControllerOptimizer(OptimizationScenario scenario, Controll
     if (!model->findCoordinate(joint))
       throw InputError(scenario_.controller_path + ": key 'initial_state.joints_deg." + joint +
                        "': unknown coordinate in model " + scenario_.model_path);
+  checkReflexControllerFits(*model, scenario_.initial_controller.parameters);  // e.g. a muscle the model lacks
   auto objective = std::make_shared<const GaitObjective>(scenario_.objective, model->totalMass(),
                                                          scenario_.simulation.duration_s);
   const SimulationOptions sim = scenario_.simulation;

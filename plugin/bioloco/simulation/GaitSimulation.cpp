@@ -84,41 +84,8 @@ void GaitSimulation::build(const ModelDescription& desc, const ReflexControllerP
 
 void GaitSimulation::wire(const ModelDescription& desc, const ReflexControllerParameters& params) {
   model_ = std::make_unique<MusculoskeletalModel>(desc);
-  if (desc.legs.size() != 2) throw InputError(desc.file + ": the reflex controller needs exactly 2 legs");
-  ReflexControllerWiring w;
-  for (int leg = 0; leg < 2; ++leg) {
-    const LegDescription& L = desc.legs[leg];
-    legSuffixes_.push_back(L.suffix);
-    ReflexLegWiring& lw = w.legs[leg];
-    for (int i = 0; i < kNumMuscleTypes; ++i) {
-      const std::string name = std::string(toString(static_cast<MuscleType>(i))) + L.suffix;
-      lw.mtus[i] = &model_->getMuscle(name);
-      lw.channels[i] = model_->getMuscleChannel(name);
-    }
-    for (const char* j : {"hip", "knee", "ankle"})
-      if (!L.joints.count(j)) throw InputError(desc.file + ": leg '" + L.suffix + "' has no '" + j + "' joint");
-    lw.hip = model_->getCoordinate(L.joints.at("hip"));
-    lw.knee = model_->getCoordinate(L.joints.at("knee"));
-    lw.ankle = model_->getCoordinate(L.joints.at("ankle"));
-    lw.ankle_body = lw.ankle.mobilizedBodyIndex();  // the foot's frame origin is the ankle joint centre
-    lw.ankle_station = SimTK::Vec3(0);
-    for (const auto& p : desc.contact_points)
-      if (model_->getBody(p.body).getMobilizedBodyIndex() == lw.ankle_body)
-        lw.contact_stations.emplace_back(lw.ankle_body, SimTK::Vec3(p.position_m[0], p.position_m[1], p.position_m[2]));
-    if (lw.contact_stations.empty()) throw InputError(desc.file + ": leg '" + L.suffix + "' foot has no contact points");
-  }
-  // Upper body: the trunk is the parent body of the hips; Θ runs from the hip centre to its COM.
-  const SimTK::MobilizedBody& thigh = model_->getMatter().getMobilizedBody(w.legs[0].hip.mobilizedBodyIndex());
-  const SimTK::MobilizedBody& trunk = thigh.getParentMobilizedBody();
-  w.trunk_body = w.trunk_base_body = trunk.getMobilizedBodyIndex();
-  w.trunk_com_station = trunk.getBodyMassCenterStation(model_->defaultState());
-  w.trunk_base_station = thigh.getInboardFrame(model_->defaultState()).p();
-  // Leg length: hip → knee → ankle distances in the straight pose.
-  const SimTK::MobilizedBody& shank = model_->getMatter().getMobilizedBody(w.legs[0].knee.mobilizedBodyIndex());
-  const SimTK::MobilizedBody& foot = model_->getMatter().getMobilizedBody(w.legs[0].ankle.mobilizedBodyIndex());
-  const State s0 = model_->defaultState();
-  w.leg_length_m = shank.getInboardFrame(s0).p().norm() + foot.getInboardFrame(s0).p().norm();
-  w.ground_height_m = desc.contact ? desc.contact->ground_height_m : 0.0;
+  const ReflexControllerWiring w = wireReflexController(*model_, params);
+  for (const LegDescription& L : desc.legs) legSuffixes_.push_back(L.suffix);
   controller_ = std::make_unique<ReflexController>(model_->updForces(), model_->getMatter(), w, params);
   model_->updSystem().realizeTopology();
   model_->setExcitationSource(&controller_->excitationSource());
@@ -268,10 +235,8 @@ SimulationSummary GaitSimulation::run(const SimulationOptions& o, CsvTable* ts) 
   };
   EndQuantities lastGood = endQuantities(integ->getState());
   // Sampled statistics for the optimizer's terms (see SimulationSummary).
-  const SimTK::MobilizedBody& trunkBody =
-      model_->getMatter().getMobilizedBody(model_->getCoordinate(desc.legs[0].joints.at("hip")).mobilizedBodyIndex())
-          .getParentMobilizedBody();
-  const SimTK::Vec3 headStation = 2.0 * trunkBody.getBodyMassCenterStation(s0);
+  const SimTK::MobilizedBody& trunkBody = model_->getBody(desc.gait->trunk_body);  // the model's gait: block
+  const SimTK::Vec3 headStation(desc.gait->head_station_m[0], desc.gait->head_station_m[1], desc.gait->head_station_m[2]);
   double sumLean = 0, sumLean2 = 0, sumHead2 = 0, sumTau2 = 0, sumA2 = 0;
   long samples = 0;
   auto accumulate = [&](const State& st) {

@@ -68,8 +68,8 @@ struct SimulationSummary {
   // Means over the samples taken every record/check interval (for the optimizer's task and effort terms):
   double trunk_lean_mean_rad = 0;           ///< mean Θ (forward lean +)
   double trunk_lean_squared_mean_rad2 = 0;  ///< mean Θ²
-  /** Mean squared acceleration of the head point (m²/s⁴): the trunk station at twice its COM offset from the
-   *  trunk frame origin (for the GH2010 HAT, 0.70 m above the hip), Wang et al. 2010's head stability. */
+  /** Mean squared acceleration of the head point (m²/s⁴): the model's `gait: head_station_m` on its trunk body
+   *  (for the GH2010 HAT, 0.70 m above the hip), Wang et al. 2010's head stability. */
   double head_acceleration_squared_mean = 0;
   double muscle_torque_squared_mean = 0;    ///< mean Σ_joints τ_muscle² over sagittal hip, knee, ankle (N²·m²)
   double activation_squared_mean = 0;       ///< mean Σ_MTUs a²
