@@ -1,13 +1,16 @@
 // The controller file's one parameter table (control/ReflexControllerParameterTable.h) and what derives from it:
-// the loader, the writer and the optimizer's parameter space.
+// the loader, the writer, the optimizer's parameter space and docs/controller_parameters.md.
 //   ./build/tests/bioloco_tests --gtest_filter='ControllerParameter*'
 #include "bioloco/control/ReflexControllerParameterTable.h"
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <fstream>
 #include <set>
 
 #include "../support/TestFiles.h"
+#include "bioloco/control/ControllerParameterDocs.h"
 #include "bioloco/control/ReflexControllerParameterSpace.h"
 #include "bioloco/io/InputError.h"
 
@@ -32,6 +35,16 @@ std::string errorOf(const std::string& text) {
 }
 
 std::string gh2010Text() { return readFile(sourcePath("models/controllers/gh2010_walk.yaml")); }
+
+TEST(ControllerParameterDocs, CommittedDocMatchesTheTable) {
+  const std::string path = sourcePath("docs/controller_parameters.md");
+  const std::string generated = controllerParametersMarkdown();
+  if (std::getenv("BIOLOCO_DOCS_WRITE")) std::ofstream(path) << generated;
+  EXPECT_TRUE(readFile(path) == generated)
+      << "docs/controller_parameters.md differs from the parameter table (control/ReflexControllerParameterTable.cpp)."
+         " Regenerate it with:\n  BIOLOCO_DOCS_WRITE=1 ./build/tests/bioloco_tests "
+         "--gtest_filter='ControllerParameterDocs.*'";
+}
 
 TEST(ControllerParameterTable, EachKeyIsDeclaredOnceWithItsSourceAndRange) {
   std::set<std::string> keys;

@@ -2,8 +2,8 @@
 /** @file
  * Everything a controller file (`format: bioloco-controller/1`) holds: the reflex controller's parameters and the
  * walker's initial state. Its keys are declared once in ReflexControllerParameterTable.h, and the loader here,
- * the writer (ControllerFileWriter.h) and the optimizer's parameter space (ReflexControllerParameterSpace.h)
- * follow that table.
+ * the writer (ControllerFileWriter.h), the optimizer's parameter space (ReflexControllerParameterSpace.h) and
+ * docs/controller_parameters.md all follow that table.
  */
 #include <string>
 

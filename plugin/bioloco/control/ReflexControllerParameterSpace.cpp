@@ -60,7 +60,7 @@ std::string lastComponent(const std::string& s) {
   } else {
     msg += "; names look like stance.G_SOL, stance.p.SOL, stance.trunk_pd.HAM.target_deg, swing.d_SP, "
            "balance.c_d_rad_per_m, initial_state.joints_deg.hip_r (" + std::to_string(all.size()) +
-           " in all)";
+           " in all; docs/controller_parameters.md)";
   }
   throw InputError(msg);
 }

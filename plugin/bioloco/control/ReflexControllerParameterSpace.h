@@ -1,8 +1,8 @@
 #pragma once
 /** @file
  * Named access to every number of a controller file: the ReflexControllerParameters plus the walker's initial
- * state, by the dotted keys of ReflexControllerParameterTable (the YAML keys of a controller file):
- * "stance.G_SOL", "stance.p.SOL", "stance.trunk_pd.HAM.K_per_rad",
+ * state, by the dotted keys of ReflexControllerParameterTable (the YAML keys of a controller file,
+ * docs/controller_parameters.md): "stance.G_SOL", "stance.p.SOL", "stance.trunk_pd.HAM.K_per_rad",
  * "stance.trunk_pd.HAM.target_deg", "swing.sp_pd.VAS.target_deg", "swing.d_SP", "balance.c_d_rad_per_m",
  * "delays_s.hip", "initial_state.pelvis_vx_mps", "initial_state.joints_deg.hip_r", ...
  *

@@ -3,8 +3,9 @@
  * The one declaration of every key of a controller file (`format: bioloco-controller/1`): its dotted key, the
  * paper's symbol, unit, accepted range, default (optional keys), source (Wang et al. 2012 section, GH2010
  * origin) and the ControllerSetup member it fills. The loader (ControllerSetup.h), the writer
- * (ControllerFileWriter.h) and the optimizer's parameter space (ReflexControllerParameterSpace.h) are all derived
- * from it, so a range or a key exists once. Table order is file order.
+ * (ControllerFileWriter.h), the optimizer's parameter space (ReflexControllerParameterSpace.h) and the generated
+ * docs/controller_parameters.md (ControllerParameterDocs.h) are all derived from it, so a range or a key exists
+ * once. Table order is file order.
  */
 #include <map>
 #include <string>
@@ -50,7 +51,7 @@ struct ControllerParameterDeclaration {
 /** A top-level block of a controller file ("" holds the top-level numbers such as sample_rate_Hz). */
 struct ControllerFileSection {
   const char* key = "";
-  const char* title = "";          ///< a heading for documentation
+  const char* title = "";          ///< heading in docs/controller_parameters.md
   bool optional = false;           ///< the whole block may be absent
   bool blank_line_before = false;  ///< file layout (the writer)
 };

@@ -5,8 +5,9 @@
  * and forces by F0; gains on angles are per rad (K) and per rad/s (D); angles are in rad (files use degrees).
  *
  * Loaded from a controller YAML file (`format: bioloco-controller/1`). Every key, its paper symbol, unit, range,
- * default and source is declared once, in ReflexControllerParameterTable.cpp. The members below hold no
- * literature values: the loader fills them from the file (and the table's defaults for optional keys). The GH2010 walking values ship as
+ * default and source is declared once, in ReflexControllerParameterTable.cpp; docs/controller_parameters.md is
+ * generated from that table. The members below hold no literature values: the loader fills them from the file
+ * (and the table's defaults for optional keys). The GH2010 walking values ship as
  * `models/controllers/gh2010_walk.yaml`.
  */
 #include <string>
