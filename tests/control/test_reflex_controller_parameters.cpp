@@ -61,7 +61,8 @@ TEST(ControllerParameterTable, EachKeyIsDeclaredOnceWithItsSourceAndRange) {
         << key << ": a _deg key converts degrees to radians (or is the map of initial joint angles, in degrees)";
     EXPECT_NO_THROW(controllerFileSectionOf(d)) << d.key;
   }
-  // The paper's 30 stance + 26 swing parameters (§4, wang2012 §6): 8 p + 22 scalars, 8 q + 18 scalars.
+  // The paper's 30 stance + 26 swing MTU parameters (Wang et al. 2012 §4.2–4.3, §5): stance 8 p + 18 scalars + 4 s,
+  // swing 8 q + 18 scalars.
   int stance = 0, swing = 0;
   for (const auto& d : controllerParameterTable()) {
     const std::string k = d.key;

@@ -83,7 +83,8 @@ TrunkPdExcitations trunkPdExcitations(const ReflexControllerParameters& P, doubl
 void applySwingInitiationOffsets(const ReflexRoleValues& s, ReflexRoleValues& u);
 
 /** The lead leg (§4.2): a stance leg leads when the other leg is in swing, or (double stance) when it touched
- *  down last, i.e. its stance began at or after the other's. Only the lead leg runs the trunk PD. */
+ *  down last, i.e. its stance began at or after the other's. Only the lead leg runs the trunk PD (GH2010 instead
+ *  scales the hip PD by leg load, and marks the trailing leg with its DSup_trail flip-flop). */
 bool isLeadLeg(const ReflexLegState& me, const ReflexLegState& other);
 
 /** All stance excitations of one leg's role MTUs (§4.2): u = p, then SOL, TA, GAS and VAS by their laws, then,
@@ -104,11 +105,11 @@ double gluSwingFeedback(const ReflexControllerParameters& P, const ReflexLegSign
  *  HFL target (§4.3; GH2010 HFL swing law with k_lean), added to q_HFL. */
 double hflSwingFeedback(const ReflexControllerParameters& P, const ReflexLegSignals& x, double Theta_lto_rad);
 
-/** The SIMBICON hip target (§4.3; Yin et al. 2007): θ_h = (θ_h0 + c_d·d) + c_v·v, with d the stance ankle → COM
- *  distance (m) and v the COM velocity (m/s); hip flexion, rad. */
+/** The SIMBICON hip target (§4.3; Yin et al. 2007, not in GH2010): θ_h = (θ_h0 + c_d·d) + c_v·v, with d the stance
+ *  ankle → COM distance (m) and v the COM velocity (m/s); hip flexion, rad. */
 double simbiconHipTarget(const ReflexControllerParameters& P, double d_m, double v_mps);
 
-/** The stance-preparation PD terms (§4.3): hip GLU {K·(θ_h − θ_target) + D·θ̇_h}₊ and HFL −{…}₋ toward the SIMBICON
+/** The stance-preparation PD terms (§4.3; not in GH2010): hip GLU {K·(θ_h − θ_target) + D·θ̇_h}₊ and HFL −{…}₋ toward the SIMBICON
  *  target (θ_h local, or global θ_h − Θ with `hip_target_global`), knee VAS {K·(θ_k − θ_k,target) + D·θ̇_k}₊. */
 struct StancePreparationExcitations {
   double GLU = 0, HFL = 0, VAS = 0;
@@ -128,10 +129,11 @@ ReflexRoleValues swingExcitations(const ReflexControllerParameters& P, const Ref
  *  after this one (double stance; GH2010's only condition). */
 bool entersSwingInitiation(const ReflexControllerParameters& P, double d_tilde, const ReflexLegState& me,
                            const ReflexLegState& other);
-/** Stance-preparation entry, a sub-state of swing: d̃ < d̃_SP. */
+/** Stance-preparation entry, a sub-state of swing: d̃ < d̃_SP (the paper's addition; GH2010 has no such state). */
 bool entersStancePreparation(const ReflexControllerParameters& P, double d_tilde);
-/** One tick at time t of a leg's phase machine: stance ↔ swing follow the (delayed) contact; lift-off holds Θ as
- *  Θ_lto; in stance, swing initiation; in swing, stance preparation. `d_tilde` is the leg's undelayed d̃. */
+/** One tick at time t of a leg's phase machine: stance ↔ swing follow the (delayed) contact (GH2010: heel or
+ *  ball contact, 10 ms); lift-off holds the delayed Θ as Θ_lto (GH2010's θ_TO); in stance, swing initiation; in
+ *  swing, stance preparation. `d_tilde` is the leg's undelayed d̃. */
 void advanceLegPhase(const ReflexControllerParameters& P, ReflexLegState& me, const ReflexLegState& other,
                      bool contact, double d_tilde, double Theta_rad, double t);
 
