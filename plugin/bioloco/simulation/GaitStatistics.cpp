@@ -6,11 +6,9 @@ GaitStatistics::GaitStatistics(const MusculoskeletalModel& model, const Controll
                                const SimTK::State& s0)
     : model_(model), controllers_(controllers), muscleTorques_(model) {
   const ModelDescription& desc = model.getDescription();
-  if (!desc.legs.empty() && desc.legs[0].joints.count("hip")) {
-    trunk_ = &model.getMatter()
-                  .getMobilizedBody(model.getCoordinate(desc.legs[0].joints.at("hip")).mobilizedBodyIndex())
-                  .getParentMobilizedBody();
-    headStation_ = 2.0 * trunk_->getBodyMassCenterStation(s0);
+  if (desc.gait) {  // the model's gait: block names the trunk and the head point on it
+    trunk_ = &model.getBody(desc.gait->trunk_body);
+    headStation_ = SimTK::Vec3(desc.gait->head_station_m[0], desc.gait->head_station_m[1], desc.gait->head_station_m[2]);
   }
 }
 

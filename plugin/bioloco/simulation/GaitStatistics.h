@@ -20,9 +20,8 @@ namespace bioloco {
 
 class GaitStatistics {
  public:
-  /** `initial` (Stage::Position) fixes the head station: the trunk station at twice its COM offset from the trunk
-   *  frame origin (for the GH2010 HAT, 0.70 m above the hip); the trunk is the parent of the first leg's hip
-   *  body. A model without legs samples no head acceleration. */
+  /** The head point is the model's `gait:` block's head station on its trunk body (GH2010 HAT: 0.70 m above the
+   *  hip); a model without a gait block samples no head acceleration. */
   GaitStatistics(const MusculoskeletalModel& model, const ControllerComposition& controllers,
                  const SimTK::State& initial);
   /** Adds one sample; realizes `state` to Acceleration. */
