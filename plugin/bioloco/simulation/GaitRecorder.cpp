@@ -21,7 +21,8 @@ GaitRecorder::GaitRecorder(const MusculoskeletalModel& model, const ControllerCo
       for (std::size_t l = 0; l < model.getSoftLimits().size(); ++l)
         if (model.getSoftLimits()[l].getCoordinate().name() == it->second) leg.limits[j].push_back(static_cast<int>(l));
     }
-    leg.foot = leg.joints[2]->mobilizedBodyIndex();  // the ankle's child body
+    // The foot: the model file's `foot:` body of the leg, else the ankle's child body.
+    leg.foot = L.foot.empty() ? leg.joints[2]->mobilizedBodyIndex() : model.getBody(L.foot).getMobilizedBodyIndex();
     legs_.push_back(leg);
   }
 }
