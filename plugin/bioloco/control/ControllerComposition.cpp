@@ -6,6 +6,7 @@
 #include <mutex>
 
 #include "bioloco/control/BodyPush.h"
+#include "bioloco/control/ControllerSetup.h"
 #include "bioloco/control/JointPdServo.h"
 #include "bioloco/control/ReflexControllerComponent.h"
 #include "bioloco/io/InputError.h"
@@ -97,8 +98,8 @@ ControllerDescription loadControllerDescription(const std::string& path) {
   if (!root.isMap()) throw root.error("expected a controller file (a map with a 'format:' key)");
   const std::string format = root.has("format") ? root["format"].asString() : "";
   if (format != "bioloco-composition/1") {  // a reflex controller file (its loader checks the format)
-    ControllerDescription d = reflexControllerDescription(loadReflexControllerParameters(path),
-                                                          loadGaitInitialState(path));
+    const ControllerSetup setup = parseControllerSetup(root);
+    ControllerDescription d = reflexControllerDescription(setup.parameters, setup.initial_state);
     d.file = path;
     return d;
   }
@@ -106,7 +107,7 @@ ControllerDescription loadControllerDescription(const std::string& path) {
   ControllerDescription d;
   d.file = path;
   d.name = root.getString("name", fs::path(path).stem().string());
-  d.initial_state = loadGaitInitialState(path);
+  d.initial_state = parseGaitInitialState(root);
   d.components = parseControllerComponents(root["components"], fs::path(path).parent_path().string());
   return d;
 }

@@ -97,6 +97,7 @@ GaitInitialState parseGaitInitialState(const YamlNode& root) {
 }
 
 ControllerSetup loadControllerSetup(const std::string& path) { return parse(YamlNode::loadFile(path)); }
+ControllerSetup parseControllerSetup(const YamlNode& root) { return parse(root); }
 ControllerSetup parseControllerSetup(const std::string& text, const std::string& source) {
   return parse(YamlNode::loadString(text, source));
 }

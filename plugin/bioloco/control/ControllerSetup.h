@@ -24,6 +24,8 @@ struct ControllerSetup {
 ControllerSetup loadControllerSetup(const std::string& controller_path);
 /** Same, from text; `source_name` stands in for the file name in messages. */
 ControllerSetup parseControllerSetup(const std::string& yaml_text, const std::string& source_name);
+/** Same, from a parsed file. */
+ControllerSetup parseControllerSetup(const YamlNode& root);
 /** The `initial_state:` block of any controller file (a reflex controller or a composition), with the table's
  *  keys, ranges and defaults; the default initial state when the block is absent. */
 GaitInitialState parseGaitInitialState(const YamlNode& root);

@@ -189,27 +189,36 @@ class ReflexController::Impl : public SimTK::Force::Custom::Implementation, publ
     return u;
   }
 
-  /** The delayed signals of one leg's laws at time t. */
-  ReflexLegSignals signals(const ReflexControllerState& cs, int leg, double t) const {
+  /** The delayed signals the leg's laws read at time t in its phase (the others stay 0): excitations are
+   *  computed at every realization, so only what the phase's laws need is interpolated from the delay lines. */
+  ReflexLegSignals signals(const ReflexControllerState& cs, int leg, double t, GaitPhase phase) const {
     const int h = leg * kHipPerLeg, k = leg * kKneePerLeg, an = leg * kAnklePerLeg;
     ReflexLegSignals x;
-    x.F_SOL = delayed(cs, kAnkleGroup, an + kSolF, t);
-    x.F_GAS = delayed(cs, kAnkleGroup, an + kGasF, t);
     x.l_TA = delayed(cs, kAnkleGroup, an + kTaL, t);
-    x.F_VAS = delayed(cs, kKneeGroup, k + kVasF, t);
-    x.knee_flexion_rad = delayed(cs, kKneeGroup, k + kKneeFlex, t);
-    x.knee_flexion_rate_rad_per_s = delayed(cs, kKneeGroup, k + kKneeFlexRate, t);
-    x.F_HAM = delayed(cs, kHipGroup, h + kHamF, t);
-    x.F_GLU = delayed(cs, kHipGroup, h + kGluF, t);
-    x.l_HFL = delayed(cs, kHipGroup, h + kHflL, t);
-    x.l_HAM = delayed(cs, kHipGroup, h + kHamL, t);
-    x.hip_flexion_rad = delayed(cs, kHipGroup, h + kHipFlex, t);
-    x.hip_flexion_rate_rad_per_s = delayed(cs, kHipGroup, h + kHipFlexRate, t);
-    x.Theta_rad = delayed(cs, kHipGroup, kTrunk, t);
-    x.Theta_rate_rad_per_s = delayed(cs, kHipGroup, kTrunkRate, t);
-    // SIMBICON d: the other (stance) leg's d̃, back in metres.
-    x.stance_ankle_com_distance_m = delayed(cs, kHipGroup, (1 - leg) * kHipPerLeg + kDtilde, t) * w_.leg_length_m;
-    x.com_velocity_mps = delayed(cs, kHipGroup, kComVelocity, t);
+    const bool stancePreparation = phase == GaitPhase::StancePreparation;
+    if (isStance(phase)) {
+      x.F_SOL = delayed(cs, kAnkleGroup, an + kSolF, t);
+      x.F_GAS = delayed(cs, kAnkleGroup, an + kGasF, t);
+      x.F_VAS = delayed(cs, kKneeGroup, k + kVasF, t);
+    } else {
+      x.F_HAM = delayed(cs, kHipGroup, h + kHamF, t);
+      x.F_GLU = delayed(cs, kHipGroup, h + kGluF, t);
+      x.l_HFL = delayed(cs, kHipGroup, h + kHflL, t);
+      x.l_HAM = delayed(cs, kHipGroup, h + kHamL, t);
+    }
+    if (isStance(phase) || stancePreparation) {
+      x.knee_flexion_rad = delayed(cs, kKneeGroup, k + kKneeFlex, t);
+      x.knee_flexion_rate_rad_per_s = delayed(cs, kKneeGroup, k + kKneeFlexRate, t);
+      x.Theta_rad = delayed(cs, kHipGroup, kTrunk, t);
+      x.Theta_rate_rad_per_s = delayed(cs, kHipGroup, kTrunkRate, t);
+    }
+    if (stancePreparation) {
+      x.hip_flexion_rad = delayed(cs, kHipGroup, h + kHipFlex, t);
+      x.hip_flexion_rate_rad_per_s = delayed(cs, kHipGroup, h + kHipFlexRate, t);
+      // SIMBICON d: the other (stance) leg's d̃, back in metres.
+      x.stance_ankle_com_distance_m = delayed(cs, kHipGroup, (1 - leg) * kHipPerLeg + kDtilde, t) * w_.leg_length_m;
+      x.com_velocity_mps = delayed(cs, kHipGroup, kComVelocity, t);
+    }
     return x;
   }
 
@@ -219,7 +228,7 @@ class ReflexController::Impl : public SimTK::Force::Custom::Implementation, publ
     const ReflexLegState& me = cs.legs[leg];
     const ReflexLegState& other = cs.legs[1 - leg];
     const LegPrestimulation& pre = prestim_[leg];
-    const ReflexLegSignals x = signals(cs, leg, t);
+    const ReflexLegSignals x = signals(cs, leg, t, me.phase);
     const bool stance = isStance(me.phase);
     const std::array<double, kMaxReflexMtusPerLeg>& base = stance ? pre.stance : pre.swing;
     for (int k = 0; k < numMtus_[leg]; ++k) u[k] = base[k];
