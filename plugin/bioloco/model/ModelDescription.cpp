@@ -120,7 +120,8 @@ void requireUnique(std::set<std::string>& seen, const YamlNode& n, const std::st
 
 ModelDescription parse(const YamlNode& root, const std::string& base_dir) {
   root.expectKeys({"format", "gravity_mps2", "bodies"},
-                  {"name", "source", "coordinates", "contact", "muscles", "soft_limits", "default_pose", "simulation"});
+                  {"name", "source", "coordinates", "contact", "muscles", "soft_limits", "joint_springs", "default_pose",
+                   "simulation"});
   root.expectFormat("bioloco-model/1");
   ModelDescription d;
   d.name = root.getString("name", "");
@@ -257,7 +258,7 @@ ModelDescription parse(const YamlNode& root, const std::string& base_dir) {
     const YamlNode ls = sequence(sl, "limits");
     for (std::size_t i = 0; i < ls.size(); ++i) {
       const YamlNode l = ls[i];
-      l.expectKeys({"coordinate"}, {"lower_deg", "upper_deg"});
+      l.expectKeys({"coordinate"}, {"lower_deg", "upper_deg", "stiffness_Nm_per_deg"});
       SoftLimitDescription s;
       s.coordinate = l.getString("coordinate");
       const CoordinateDescription* cd = d.findCoordinate(s.coordinate);
@@ -267,9 +268,27 @@ ModelDescription parse(const YamlNode& root, const std::string& base_dir) {
       if (l.has("upper_deg")) s.upper_rad = l.getDouble("upper_deg", Range::closed(-360, 360)) * kRadPerDeg;
       if (!s.lower_rad && !s.upper_rad) throw l.error("give lower_deg, upper_deg or both");
       if (s.lower_rad && s.upper_rad && !(*s.lower_rad < *s.upper_rad)) throw l.error("lower_deg must be < upper_deg");
-      s.stiffness_Nm_per_rad = k;
+      s.stiffness_Nm_per_rad =
+          l.has("stiffness_Nm_per_deg") ? l.getDouble("stiffness_Nm_per_deg", Range::positive()) / kRadPerDeg : k;
       s.max_velocity_rad_per_s = w;
       d.soft_limits.push_back(s);
+    }
+  }
+
+  // Joint springs.
+  if (root.has("joint_springs")) {
+    const YamlNode js = sequence(root, "joint_springs");
+    for (std::size_t i = 0; i < js.size(); ++i) {
+      const YamlNode j = js[i];
+      j.expectKeys({"coordinate", "stiffness_Nm_per_rad", "target_deg"});
+      JointSpringDescription sp;
+      sp.coordinate = j.getString("coordinate");
+      const CoordinateDescription* cd = d.findCoordinate(sp.coordinate);
+      if (!cd) throw j["coordinate"].error("unknown coordinate '" + sp.coordinate + "'");
+      if (!cd->rotational) throw j["coordinate"].error("a joint spring needs a rotational coordinate");
+      sp.stiffness_Nm_per_rad = j.getDouble("stiffness_Nm_per_rad", Range::positive());
+      sp.target_rad = j.getDouble("target_deg", Range::closed(-360, 360)) * kRadPerDeg;
+      d.joint_springs.push_back(sp);
     }
   }
 

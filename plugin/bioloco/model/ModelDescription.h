@@ -94,8 +94,16 @@ struct LegDescription {
 struct SoftLimitDescription {
   std::string coordinate;
   std::optional<double> lower_rad, upper_rad;   ///< inner angles (rad)
-  double stiffness_Nm_per_rad = 0;
+  double stiffness_Nm_per_rad = 0;              ///< the limit's own `stiffness_Nm_per_deg`, else the block's
   double max_velocity_rad_per_s = 0;
+};
+
+/** A linear torsional spring on a rotational coordinate (the `joint_springs:` block): τ = −k·(φ − φ₀) on the
+ *  coordinate's value φ, no damping (e.g. the paper's toe joint, §4.4: 30 N·m/rad, target 0). */
+struct JointSpringDescription {
+  std::string coordinate;
+  double stiffness_Nm_per_rad = 0;  ///< k
+  double target_rad = 0;            ///< φ₀ (the coordinate's value: offset + sign·q)
 };
 
 /** The model file's `simulation:` block: the integrator a model needs (e.g. a stiff model: an error-controlled
@@ -118,6 +126,7 @@ struct ModelDescription {
   MuscleSet muscle_set;                        ///< loaded from muscle_set_path
   std::vector<LegDescription> legs;
   std::vector<SoftLimitDescription> soft_limits;
+  std::vector<JointSpringDescription> joint_springs;
   std::optional<IntegratorHint> integrator_hint;  ///< the `simulation:` block, if any
   /** Default pose: coordinate name → value (inner angle in rad, or m). Unlisted coordinates keep q = 0. */
   std::map<std::string, double> default_pose;

@@ -117,6 +117,15 @@ MusculoskeletalModel::MusculoskeletalModel(const ModelDescription& d, const Exci
     limits_.push_back(SoftJointLimitForce(forces_, matter_, lookup(coordinates_, l.coordinate, "coordinate"), p));
   }
 
+  // Joint springs: τ_φ = −k·(φ − φ₀) on φ = offset + sign·q is the mobility force −k·(q − q₀) on q with
+  // q₀ = (φ₀ − offset)/sign (sign = ±1).
+  for (const JointSpringDescription& j : d.joint_springs) {
+    const JointCoordinate& c = lookup(coordinates_, j.coordinate, "coordinate");
+    const MobilizedBody& body = lookup(bodies_, d.findCoordinate(j.coordinate)->body, "body");
+    springs_[j.coordinate] = SimTK::Force::MobilityLinearSpring(forces_, body, SimTK::MobilizerQIndex(c.which()),
+                                                               j.stiffness_Nm_per_rad, (j.target_rad - c.offset()) / c.sign());
+  }
+
   if (d.contact && !d.contact_points.empty()) {
     const ContactModelDescription& c = *d.contact;
     const double bw = d.totalMass() * v3(d.gravity_mps2).norm();  // body weight (N)
@@ -173,6 +182,16 @@ const SoftJointLimitForce& MusculoskeletalModel::getSoftLimit(const std::string&
   }
   throw std::out_of_range("no soft limit on '" + coordinate + "'; known: " + known);
 }
+double MusculoskeletalModel::getJointSpringTorque(const SimTK::State& s, const std::string& coordinate) const {
+  const SimTK::Force::MobilityLinearSpring& spring = lookup(springs_, coordinate, "joint spring on coordinate");
+  SimTK::Vector_<SimTK::SpatialVec> bodyForces(matter_.getNumBodies(), SimTK::SpatialVec(Vec3(0), Vec3(0)));
+  SimTK::Vector_<Vec3> particleForces(0);
+  SimTK::Vector mobilityForces(s.getNU(), 0.0);
+  spring.calcForceContribution(s, bodyForces, particleForces, mobilityForces);
+  const JointCoordinate& c = getCoordinate(coordinate);
+  return c.sign() * mobilityForces[matter_.getMobilizedBody(c.mobilizedBodyIndex()).getFirstUIndex(s) + c.whichU()];
+}
+
 const GroundContactForce& MusculoskeletalModel::getContact() const {
   if (!contact_) throw std::logic_error("model '" + description_.name + "' has no contact points");
   return *contact_;

@@ -1,9 +1,10 @@
 #pragma once
 /** @file
  * A Simbody MultibodySystem built from a ModelDescription: bodies and mobilizers, gravity, one
- * MusculotendonForce per MTU per leg, one SoftJointLimitForce per limit and one GroundContactForce for all
- * contact points. The model owns the System and all force handles; it is neither copyable nor movable
- * (force elements keep references to its subsystems), so create it with std::make_unique when it must move.
+ * MusculotendonForce per MTU per leg, one SoftJointLimitForce per limit, one Simbody MobilityLinearSpring per
+ * joint spring and one GroundContactForce for all contact points. The model owns the System and all force
+ * handles; it is neither copyable nor movable (force elements keep references to its subsystems), so create it
+ * with std::make_unique when it must move.
  * The general force subsystem runs single-threaded (simbody_notes.md §7). All simulation state is in the
  * SimTK::State; this object is immutable after construction except for the excitation source pointer.
  *
@@ -62,6 +63,9 @@ class MusculoskeletalModel {
   int getMuscleChannel(const std::string& name) const;
   const SoftJointLimitForce& getSoftLimit(const std::string& coordinate) const;
   const std::vector<SoftJointLimitForce>& getSoftLimits() const { return limits_; }
+  /** Torque (N·m, on the coordinate's value φ) of the joint spring on `coordinate`, from its Simbody force
+   *  element; Stage::Position. Throws std::out_of_range when that coordinate has no spring. */
+  double getJointSpringTorque(const SimTK::State& s, const std::string& coordinate) const;
   bool hasContact() const { return contact_ != nullptr; }
   /** Throws std::logic_error if the model has no contact points. */
   const GroundContactForce& getContact() const;
@@ -112,6 +116,7 @@ class MusculoskeletalModel {
   std::map<std::string, JointCoordinate> coordinates_;
   std::vector<MusculotendonForce> muscles_;
   std::vector<SoftJointLimitForce> limits_;
+  std::map<std::string, SimTK::Force::MobilityLinearSpring> springs_;  // by coordinate name
   std::unique_ptr<GroundContactForce> contact_;
   MassCenter massCenter_;  // whole-body COM, the same computation as the reflex controller's (core/MassCenter.h)
 };
