@@ -137,4 +137,155 @@ bool entersStancePreparation(const ReflexControllerParameters& P, double d_tilde
 void advanceLegPhase(const ReflexControllerParameters& P, ReflexLegState& me, const ReflexLegState& other,
                      bool contact, double d_tilde, double Theta_rad, double t);
 
+// ---- Definitions: inline, because the laws run in every realization of the controller ----
+
+
+
+inline double forceFeedback(double G, double F) { return G * F; }
+inline double lengthFeedback(double G, double l, double H) { return G * positivePart(l - H); }
+inline double pdSignal(double K, double D, double theta, double target, double rate) { return K * (theta - target) + D * rate; }
+
+// ---- §4.2 stance ----
+
+inline double solStanceExcitation(const ReflexControllerParameters& P, double p_SOL, const ReflexLegSignals& x) {
+  return p_SOL + forceFeedback(P.G_SOL, x.F_SOL);
+}
+
+inline double taStanceExcitation(const ReflexControllerParameters& P, double p_TA, const ReflexLegSignals& x) {
+  return p_TA + (lengthFeedback(P.G_TA, x.l_TA, P.H_TA) - forceFeedback(P.G_SOL_TA, x.F_SOL));
+}
+
+inline double gasStanceExcitation(const ReflexControllerParameters& P, double p_GAS, const ReflexLegSignals& x) {
+  return p_GAS + forceFeedback(P.G_GAS, x.F_GAS);
+}
+
+inline double vasStanceExcitation(const ReflexControllerParameters& P, double p_VAS, const ReflexLegSignals& x) {
+  double u = p_VAS + forceFeedback(P.G_VAS, x.F_VAS);
+  if (x.knee_flexion_rate_rad_per_s < 0) u += P.k_theta * negativePart(x.knee_flexion_rad - P.theta_k_off_rad);
+  return u;
+}
+
+inline TrunkPdExcitations trunkPdExcitations(const ReflexControllerParameters& P, double Theta, double ThetaRate) {
+  auto pd = [&](const PdLaw& l) { return pdSignal(l.K_per_rad, l.D_s_per_rad, Theta, l.target_rad, ThetaRate); };
+  TrunkPdExcitations t;
+  t.HAM = positivePart(pd(P.trunk_HAM));
+  t.GLU = positivePart(pd(P.trunk_GLU));
+  t.HFL = -negativePart(pd(P.trunk_HFL));
+  return t;
+}
+
+inline void applySwingInitiationOffsets(const ReflexRoleValues& s, ReflexRoleValues& u) {
+  at(u, ReflexRole::VAS) -= at(s, ReflexRole::VAS);
+  at(u, ReflexRole::RF) += at(s, ReflexRole::RF);
+  at(u, ReflexRole::GLU) -= at(s, ReflexRole::GLU);
+  at(u, ReflexRole::HFL) += at(s, ReflexRole::HFL);
+}
+
+inline bool isLeadLeg(const ReflexLegState& me, const ReflexLegState& other) {
+  return !isStance(other.phase) || me.phase_start_time_s >= other.phase_start_time_s;
+}
+
+inline ReflexRoleValues stanceExcitations(const ReflexControllerParameters& P, const ReflexRoleValues& p,
+                                   const ReflexRoleValues& s, const ReflexLegSignals& x, bool lead,
+                                   bool swing_initiation) {
+  ReflexRoleValues u = p;
+  at(u, ReflexRole::SOL) = solStanceExcitation(P, at(p, ReflexRole::SOL), x);
+  at(u, ReflexRole::TA) = taStanceExcitation(P, at(p, ReflexRole::TA), x);
+  at(u, ReflexRole::GAS) = gasStanceExcitation(P, at(p, ReflexRole::GAS), x);
+  at(u, ReflexRole::VAS) = vasStanceExcitation(P, at(p, ReflexRole::VAS), x);
+  if (lead) {
+    const TrunkPdExcitations t = trunkPdExcitations(P, x.Theta_rad, x.Theta_rate_rad_per_s);
+    at(u, ReflexRole::HAM) += t.HAM;
+    at(u, ReflexRole::GLU) += t.GLU;
+    at(u, ReflexRole::HFL) += t.HFL;
+  }
+  if (swing_initiation) applySwingInitiationOffsets(s, u);
+  return u;
+}
+
+// ---- §4.3 swing ----
+
+inline double taSwingExcitation(const ReflexControllerParameters& P, double q_TA, const ReflexLegSignals& x) {
+  return q_TA + lengthFeedback(P.G_TA_swing, x.l_TA, P.H_TA_swing);
+}
+
+inline double hamSwingExcitation(const ReflexControllerParameters& P, double q_HAM, const ReflexLegSignals& x) {
+  return q_HAM + forceFeedback(P.G_HAM, x.F_HAM);
+}
+
+inline double gluSwingFeedback(const ReflexControllerParameters& P, const ReflexLegSignals& x) {
+  return forceFeedback(P.G_GLU, x.F_GLU);
+}
+
+inline double hflSwingFeedback(const ReflexControllerParameters& P, const ReflexLegSignals& x, double Theta_lto) {
+  return lengthFeedback(P.G_HFL, x.l_HFL, P.H_HFL) - lengthFeedback(P.G_HAM_HFL, x.l_HAM, P.H_HAM) +
+         P.k_Theta * (Theta_lto - P.trunk_HFL.target_rad);
+}
+
+inline double simbiconHipTarget(const ReflexControllerParameters& P, double d, double v) {
+  return P.theta_h0_rad + P.c_d * d + P.c_v * v;
+}
+
+inline StancePreparationExcitations stancePreparationExcitations(const ReflexControllerParameters& P,
+                                                          const ReflexLegSignals& x) {
+  double hip = x.hip_flexion_rad;
+  double hipRate = x.hip_flexion_rate_rad_per_s;
+  if (P.hip_target_global) hip -= x.Theta_rad, hipRate -= x.Theta_rate_rad_per_s;
+  const double target = simbiconHipTarget(P, x.stance_ankle_com_distance_m, x.com_velocity_mps);
+  StancePreparationExcitations e;
+  e.GLU = positivePart(pdSignal(P.sp_GLU.K_per_rad, P.sp_GLU.D_s_per_rad, hip, target, hipRate));
+  e.HFL = -negativePart(pdSignal(P.sp_HFL.K_per_rad, P.sp_HFL.D_s_per_rad, hip, target, hipRate));
+  e.VAS = positivePart(pdSignal(P.sp_VAS.K_per_rad, P.sp_VAS.D_s_per_rad, x.knee_flexion_rad, P.sp_VAS.target_rad,
+                                x.knee_flexion_rate_rad_per_s));
+  return e;
+}
+
+inline ReflexRoleValues swingExcitations(const ReflexControllerParameters& P, const ReflexRoleValues& q,
+                                  const ReflexLegSignals& x, double Theta_lto, bool stance_preparation) {
+  ReflexRoleValues u = q;
+  at(u, ReflexRole::TA) = taSwingExcitation(P, at(q, ReflexRole::TA), x);
+  at(u, ReflexRole::HAM) = hamSwingExcitation(P, at(q, ReflexRole::HAM), x);
+  const double glu = gluSwingFeedback(P, x);
+  const double hfl = hflSwingFeedback(P, x, Theta_lto);
+  if (!stance_preparation) {
+    at(u, ReflexRole::GLU) += glu;
+    at(u, ReflexRole::HFL) += hfl;
+    return u;
+  }
+  const StancePreparationExcitations sp = stancePreparationExcitations(P, x);
+  at(u, ReflexRole::GLU) += sp.GLU + (P.sp_replaces ? 0.0 : glu);
+  at(u, ReflexRole::HFL) += sp.HFL + (P.sp_replaces ? 0.0 : hfl);
+  at(u, ReflexRole::VAS) += sp.VAS;
+  return u;
+}
+
+// ---- §4, Figure 4: phase machine ----
+
+inline bool entersSwingInitiation(const ReflexControllerParameters& P, double d_tilde, const ReflexLegState& me,
+                           const ReflexLegState& other) {
+  return d_tilde > P.d_SI || (isStance(other.phase) && other.phase_start_time_s > me.phase_start_time_s);
+}
+
+inline bool entersStancePreparation(const ReflexControllerParameters& P, double d_tilde) { return d_tilde < P.d_SP; }
+
+inline void advanceLegPhase(const ReflexControllerParameters& P, ReflexLegState& me, const ReflexLegState& other,
+                     bool contact, double d_tilde, double Theta, double t) {
+  if (isStance(me.phase)) {
+    if (!contact) {
+      me.phase = GaitPhase::Swing;
+      me.phase_start_time_s = t;
+      me.theta_lto_rad = Theta;
+    } else if (me.phase == GaitPhase::Stance && entersSwingInitiation(P, d_tilde, me, other)) {
+      me.phase = GaitPhase::SwingInitiation;
+    }
+  } else {
+    if (contact) {
+      me.phase = GaitPhase::Stance;
+      me.phase_start_time_s = t;
+    } else if (me.phase == GaitPhase::Swing && entersStancePreparation(P, d_tilde)) {
+      me.phase = GaitPhase::StancePreparation;
+    }
+  }
+}
+
 }  // namespace bioloco
