@@ -366,3 +366,53 @@ TEST(ControllerOptimizer, RobustToTakesTheWorstIntegratorSetting) {
 
 }  // namespace
 }  // namespace bioloco
+
+namespace bioloco {
+namespace {
+
+std::string pushScenario(const std::string& components) {
+  return "format: bioloco-scenario/1\nmodel: ../gh2010_walker.yaml\ncontroller: ../controllers/walk_1.25_default.yaml\n"
+         "simulation: {duration_s: 1.5}\nobjective: {target_speed_mps: 1.25, failure_cost: 1.0e+6}\n"
+         "cmaes: {population_size: 2, max_generations: 1}\nfree:\n  - {name: stance.G_SOL, step: 0.1}\n" + components;
+}
+
+TEST(ControllerOptimizer, ScenarioComponentsActOnEverySample) {
+  const std::string base = src("models/scenarios");
+  const OptimizationScenario plain = parseOptimizationScenario(pushScenario(""), "p.yaml", base);
+  // A 600 N backward shove of the HAT for 0.4 s from 0.5 s: the shipped walker falls.
+  const OptimizationScenario pushed = parseOptimizationScenario(
+      pushScenario("components:\n  - {type: push, body: hat, force_N: 600, duration_s: 0.4, "
+                   "pushes: [{start_s: 0.5, direction_deg: 180}]}\n"),
+      "p.yaml", base);
+  ASSERT_EQ(pushed.components.size(), 1u);
+  const ModelDescription model = loadModelDescription(plain.model_path);
+  const GaitObjective objective(plain.objective, model.totalMass(), plain.simulation.duration_s);
+  const GaitObjectiveTerms a = evaluateController(model, plain.initial_controller, plain.simulation, objective);
+  const GaitObjectiveTerms b =
+      evaluateController(model, pushed.initial_controller, pushed.simulation, objective, pushed.components);
+  EXPECT_EQ(a.status, "ok") << a.message;
+  EXPECT_EQ(b.status, "fell") << b.message;
+  EXPECT_GT(b.fall, 0.0);
+  EXPECT_GT(b.cost, a.cost);
+  // The optimizer's own evaluation uses them too.
+  const auto r = ControllerOptimizer(pushed, quietOptions(tmpDir("pushed"), 1)).run();
+  EXPECT_GT(r.best_terms.fall, 0.0);
+}
+
+TEST(ControllerOptimizer, AScenarioComponentNamingABodyTheModelLacksFailsAtTheStart) {
+  const OptimizationScenario s = parseOptimizationScenario(
+      pushScenario("components:\n  - {type: push, body: torso, force_N: 100, duration_s: 0.4, pushes: []}\n"),
+      "bad_push.yaml", src("models/scenarios"));
+  try {
+    ControllerOptimizer(s, quietOptions(tmpDir("bad_push"), 1));
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("bad_push.yaml:"), std::string::npos) << m;
+    EXPECT_NE(m.find("components[0].body"), std::string::npos) << m;
+    EXPECT_NE(m.find("torso"), std::string::npos) << m;
+  }
+}
+
+}  // namespace
+}  // namespace bioloco

@@ -58,7 +58,7 @@ double median(std::vector<double> v) {
 
 OptimizationScenario parse(const YamlNode& root, const std::string& base_dir) {
   root.expectKeys({"format", "model", "controller", "free", "simulation", "objective", "cmaes"},
-                  {"name", "description"});
+                  {"name", "description", "components"});
   root.expectFormat("bioloco-scenario/1");
   OptimizationScenario s;
   s.file = root.file();
@@ -68,6 +68,8 @@ OptimizationScenario parse(const YamlNode& root, const std::string& base_dir) {
   if (!fs::exists(s.model_path)) throw root["model"].error("no such file: " + s.model_path);
   if (!fs::exists(s.controller_path)) throw root["controller"].error("no such file: " + s.controller_path);
   s.initial_controller = loadControllerSetup(s.controller_path);
+  // Further controller components every sample is simulated with (e.g. pushes: docs/optimizer.md).
+  if (root.has("components")) s.components = parseControllerComponents(root["components"], base_dir);
 
   const YamlNode sim = root["simulation"];
   sim.expectKeys({"duration_s"}, {"integrator", "accuracy", "fixed_step_s", "check_interval_s", "robust_to"});
@@ -194,9 +196,12 @@ ControllerSetup controllerAt(const OptimizationScenario& s, const Eigen::VectorX
 }
 
 GaitObjectiveTerms evaluateController(const ModelDescription& model, const ControllerSetup& controller,
-                                      const SimulationOptions& options, const GaitObjective& objective) {
+                                      const SimulationOptions& options, const GaitObjective& objective,
+                                      const std::vector<ControllerComponentFactory>& components) {
   try {
-    const GaitSimulation sim(model, controller.parameters, controller.initial_state);
+    ControllerDescription d = reflexControllerDescription(controller.parameters, controller.initial_state);
+    d.components.insert(d.components.end(), components.begin(), components.end());
+    const GaitSimulation sim(model, d);
     return objective.evaluate(sim.run(options));
   } catch (const std::exception& e) {
     return objective.failure("exception", e.what());
@@ -217,14 +222,22 @@ ControllerOptimizer::ControllerOptimizer(OptimizationScenario scenario, Controll
                                                          scenario_.simulation.duration_s);
   const SimulationOptions sim = scenario_.simulation;
   const std::vector<SimulationOptions> robust = scenario_.robust_to;
-  evaluation_ = [model, objective, sim, robust](const Eigen::VectorXd&, const ControllerSetup& setup) {
+  const std::vector<ControllerComponentFactory> components = scenario_.components;
+  // The components are built in a check model now, so a scenario naming e.g. a body the model lacks fails here.
+  GaitSimulation(*model, [&] {
+    ControllerDescription d = reflexControllerDescription(scenario_.initial_controller.parameters,
+                                                          scenario_.initial_controller.initial_state);
+    d.components.insert(d.components.end(), components.begin(), components.end());
+    return d;
+  }());
+  evaluation_ = [model, objective, sim, robust, components](const Eigen::VectorXd&, const ControllerSetup& setup) {
     const ModelDescription local = *model;  // no Simbody or model object is shared between threads
-    GaitObjectiveTerms worst = evaluateController(local, setup, sim, *objective);
+    GaitObjectiveTerms worst = evaluateController(local, setup, sim, *objective, components);
     // Only samples that walk under the main setting are checked: the worst of several runs of a fallen sample
     // cannot rank it better.
     for (const SimulationOptions& o : robust) {
       if (worst.failed || worst.status != "ok") break;
-      GaitObjectiveTerms t = evaluateController(local, setup, o, *objective);
+      GaitObjectiveTerms t = evaluateController(local, setup, o, *objective, components);
       if (t.failed || t.cost > worst.cost) {
         t.message = "with " + toString(o.integrator) + (t.message.empty() ? "" : ": " + t.message);
         worst = t;

@@ -22,6 +22,7 @@
 
 #include <Eigen/Dense>
 
+#include "bioloco/control/ControllerComposition.h"
 #include "bioloco/control/ReflexControllerParameterSpace.h"
 #include "bioloco/model/ModelDescription.h"
 #include "bioloco/optimization/CmaEs.h"
@@ -59,6 +60,9 @@ struct OptimizationScenario {
   std::uint64_t seed = 1;
   double sigma = 1.0;            ///< global σ₀ in normalized coordinates
   CmaEsBoundsHandling bounds_handling = CmaEsBoundsHandling::kPiecewiseQuadratic;
+  /** `components:` further controller components (control/ControllerComposition.h) every sample is simulated
+   *  with, after the reflex controller: e.g. `push` perturbations, so that the optimizer sees pushes (paper §6). */
+  std::vector<ControllerComponentFactory> components;
 };
 
 /** Loads and validates a scenario (InputError with file:line:column:key). */
@@ -72,9 +76,11 @@ Eigen::VectorXd physicalParameters(const OptimizationScenario& scenario, const E
 /** The initial controller with the free parameters set to `p` (file units, scenario order). */
 ControllerSetup controllerAt(const OptimizationScenario& scenario, const Eigen::VectorXd& p);
 
-/** Simulates one controller and scores it; never throws (an exception becomes a failure with its message). */
+/** Simulates one controller (with the further `components`, e.g. pushes) and scores it; never throws (an exception
+ *  becomes a failure with its message). */
 GaitObjectiveTerms evaluateController(const ModelDescription& model, const ControllerSetup& controller,
-                                      const SimulationOptions& options, const GaitObjective& objective);
+                                      const SimulationOptions& options, const GaitObjective& objective,
+                                      const std::vector<ControllerComponentFactory>& components = {});
 
 /** An evaluation: the terms of the controller `setup`, whose free parameters are `p` (file units). Called
  *  concurrently from several threads; must not share mutable state. May throw; a throw or a non-finite cost
