@@ -237,3 +237,37 @@ TEST(BodyPush, TheSameSeedGivesTheSameScheduleAndABadBodyNamesTheKey) {
 
 }  // namespace
 }  // namespace bioloco
+
+namespace bioloco {
+namespace {
+
+double parameterValue(const ControllerComponent& c, const std::string& name) {
+  for (const auto& p : c.parameterTable())
+    if (p.name == name) return p.value;
+  ADD_FAILURE() << "no parameter " << name;
+  return 0;
+}
+
+TEST(ControllerComponent, ReportsItsParameterTableAndWhatItSenses) {
+  const GaitSimulation walk(src("models/gh2010_walker.yaml"), src("models/controllers/walk_1.25_default.yaml"));
+  const ControllerComponent& reflex = walk.controllers().component(0);
+  // Values as the file gives them (degrees for _deg keys).
+  EXPECT_EQ(parameterValue(reflex, "stance.G_SOL"), 1.1736224135416793);
+  EXPECT_NEAR(parameterValue(reflex, "stance.theta_k_off_deg"), 7.441761029971142, 1e-12);
+  EXPECT_EQ(parameterValue(reflex, "stance.p.SOL"), 0.0013203877736492082);
+  EXPECT_EQ(parameterValue(reflex, "delays_s.ankle"), 0.02);
+  EXPECT_GT(reflex.parameterTable().size(), 56u);
+  ASSERT_FALSE(reflex.sensedSignals().empty());
+  EXPECT_NE(reflex.sensedSignals()[2].find("20 ms"), std::string::npos) << reflex.sensedSignals()[2];
+
+  const GaitSimulation stand(src("models/gh2010_walker.yaml"), src("models/controllers/stand_pd.yaml"));
+  const ControllerComponent& pd = stand.controllers().component(0);
+  EXPECT_EQ(parameterValue(pd, "servos.hip_r.kp_Nm_per_rad"), 800.0);
+  EXPECT_EQ(parameterValue(pd, "servos.ankle_l.kd_Nms_per_rad"), 5.0);
+  EXPECT_NEAR(parameterValue(pd, "servos.knee_r.target_deg"), 175.0, 1e-12);
+  EXPECT_EQ(pd.drivenCoordinates().size(), 6u);
+  EXPECT_TRUE(pd.drivenMuscleChannels().empty());
+}
+
+}  // namespace
+}  // namespace bioloco

@@ -35,6 +35,15 @@ class GaitPhaseSource {
   virtual double trunkLean(const SimTK::State& state) const = 0;
 };
 
+/** One parameter of a component, as its file gives it. */
+struct ComponentParameter {
+  std::string name;   ///< the file key, e.g. "stance.G_SOL" or "servos.hip_r.kp_Nm_per_rad"
+  double value = 0;   ///< in `unit` (the file's unit: degrees for angles)
+  std::string unit;   ///< e.g. "1/rad", "deg", "N·m/rad" ("1" = dimensionless)
+  double min = -std::numeric_limits<double>::infinity();  ///< range accepted in files
+  double max = std::numeric_limits<double>::infinity();
+};
+
 class ControllerComponent {
  public:
   virtual ~ControllerComponent() = default;
@@ -48,6 +57,10 @@ class ControllerComponent {
   virtual std::vector<int> drivenMuscleChannels() const { return {}; }
   /** Answers those channels (Stage::Time or later); nullptr when the component drives no MTU. */
   virtual const ExcitationSource* excitationSource() const { return nullptr; }
+  /** What it senses, one line per signal with its delay (e.g. "F_SOL_r: SOL_r force / F0, 20 ms"), for reports. */
+  virtual std::vector<std::string> sensedSignals() const { return {}; }
+  /** Its parameter table: every number it reads from its file entry, with the value in use. */
+  virtual std::vector<ComponentParameter> parameterTable() const { return {}; }
   /** Coordinates (model names) the component applies joint torques to. */
   virtual std::vector<std::string> drivenCoordinates() const { return {}; }
   /** Σ τ² of the joint torques it applies in `state` (N²·m²), for the paper's J_R (§5.1); Stage::Velocity. */

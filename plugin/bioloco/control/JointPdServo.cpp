@@ -22,12 +22,14 @@ JointPdServoParameters parseJointPdServoParameters(const YamlNode& entry) {
       sp.kp = s.getDouble("kp_Nm_per_rad", Range::nonNegative());
       sp.kd = s.getDouble("kd_Nms_per_rad", Range::nonNegative());
       sp.target = s.getDouble("target_deg", Range::closed(-360, 360)) * kRadPerDeg;
+      sp.target_is_angle = true;
       if (s.has("max_torque_Nm")) sp.max_torque = s.getDouble("max_torque_Nm", Range::positive());
     } else {  // translational
       s.expectKeys({"coordinate", "kp_N_per_m", "kd_Ns_per_m", "target_m"}, {"max_force_N"});
       sp.kp = s.getDouble("kp_N_per_m", Range::nonNegative());
       sp.kd = s.getDouble("kd_Ns_per_m", Range::nonNegative());
       sp.target = s.getDouble("target_m", Range::closed(-1e3, 1e3));
+      sp.target_is_angle = false;
       if (s.has("max_force_N")) sp.max_torque = s.getDouble("max_force_N", Range::positive());
     }
     sp.coordinate = s.getString("coordinate");
@@ -83,6 +85,26 @@ JointPdServo::~JointPdServo() = default;
 std::vector<std::string> JointPdServo::drivenCoordinates() const {
   std::vector<std::string> out;
   for (const auto& s : parameters_.servos) out.push_back(s.coordinate);
+  return out;
+}
+
+std::vector<std::string> JointPdServo::sensedSignals() const {
+  std::vector<std::string> out;
+  for (const auto& s : parameters_.servos) out.push_back(s.coordinate + " and its rate, undelayed");
+  return out;
+}
+
+std::vector<ComponentParameter> JointPdServo::parameterTable() const {
+  std::vector<ComponentParameter> out;
+  for (std::size_t i = 0; i < parameters_.servos.size(); ++i) {
+    const PdServoParameters& s = parameters_.servos[i];
+    const std::string k = "servos." + s.coordinate + ".";
+    const bool rotational = s.target_is_angle;
+    out.push_back({k + (rotational ? "kp_Nm_per_rad" : "kp_N_per_m"), s.kp, rotational ? "N·m/rad" : "N/m", 0});
+    out.push_back({k + (rotational ? "kd_Nms_per_rad" : "kd_Ns_per_m"), s.kd, rotational ? "N·m·s/rad" : "N·s/m", 0});
+    out.push_back({k + (rotational ? "target_deg" : "target_m"), rotational ? s.target / kRadPerDeg : s.target,
+                   rotational ? "deg" : "m", rotational ? -360.0 : -1e3, rotational ? 360.0 : 1e3});
+  }
   return out;
 }
 

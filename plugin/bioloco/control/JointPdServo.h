@@ -29,6 +29,7 @@ struct PdServoParameters {
   double kp = 0;
   double kd = 0;
   double target = 0;  ///< inner angle (rad) or position (m)
+  bool target_is_angle = true;  ///< the entry gave `target_deg` (rotational) rather than `target_m`
   double max_torque = std::numeric_limits<double>::infinity();  ///< |τ| limit (N·m or N)
   /** Where the coordinate was named ("FILE:LINE:COL: key 'PATH'"), for errors at wiring time; may be empty. */
   std::string where;
@@ -55,6 +56,8 @@ class JointPdServo : public ControllerComponent {
   const std::string& name() const override { return parameters_.name; }
   const char* type() const override { return "joint_pd"; }
   std::vector<std::string> drivenCoordinates() const override;
+  std::vector<std::string> sensedSignals() const override;
+  std::vector<ComponentParameter> parameterTable() const override;
   double jointTorqueSquared(const SimTK::State& state) const override;
   /** The torque servo `i` applies in `state` (N·m or N, on the inner angle); Stage::Velocity. */
   double torque(const SimTK::State& state, int i) const;

@@ -23,6 +23,10 @@ class ReflexControllerComponent : public ControllerComponent, public GaitPhaseSo
   const char* type() const override { return "reflex"; }
   std::vector<int> drivenMuscleChannels() const override { return channels_; }
   const ExcitationSource* excitationSource() const override { return &controller_->excitationSource(); }
+  /** The delayed signals of paper §4.1: per leg MTU forces and lengths, hip and knee angles, contact, d̃; Θ. */
+  std::vector<std::string> sensedSignals() const override;
+  /** The reflex parameter table (control/ReflexControllerParameterTable.h), numbers and per-muscle values. */
+  std::vector<ComponentParameter> parameterTable() const override;
   void initialize(SimTK::State& state) const override { controller_->initialize(state); }
   double maxStepSize() const override { return controller_->maxStepSize(); }
   const GaitPhaseSource* gaitPhases() const override { return this; }
