@@ -7,6 +7,7 @@
 #include "../support/TestFiles.h"
 #include "bioloco/io/InputError.h"
 #include "bioloco/export/GaitPoser.h"
+#include "bioloco/export/OpenSimExport.h"
 #include "bioloco/simulation/GaitResult.h"
 #include "bioloco/simulation/GaitSimulation.h"
 #include "bioloco/simulation/ResultSummary.h"
@@ -85,6 +86,25 @@ TEST(FreeRoot, TheRecordPosesTheFreeRootForExportsAndRendering) {
   const double qn = std::hypot(std::hypot(ts.at(row, ts.column("root_qw")), ts.at(row, ts.column("root_qx"))),
                                std::hypot(ts.at(row, ts.column("root_qy")), ts.at(row, ts.column("root_qz"))));
   EXPECT_NEAR(qn, 1.0, 1e-12);
+  // The OpenSim motion gives the free root's orientation as pelvis tilt/list/rotation (body-fixed Z-X-Y, deg),
+  // which rebuild the recorded rotation.
+  const OpenSimTable mot = openSimCoordinates(result);
+  ASSERT_EQ(mot.columns.size(), 1u + 3u + 3u);
+  EXPECT_EQ(mot.columns[4], "pelvis_tilt");
+  EXPECT_EQ(mot.columns[6], "pelvis_rotation");
+  double maxAngle = 0;
+  for (std::size_t i = 0; i < ts.rows(); i += 7) {
+    const SimTK::Rotation R(SimTK::Quaternion(ts.at(i, ts.column("root_qw")), ts.at(i, ts.column("root_qx")),
+                                              ts.at(i, ts.column("root_qy")), ts.at(i, ts.column("root_qz"))));
+    const double d = SimTK::Pi / 180;
+    SimTK::Rotation back;
+    back.setRotationFromThreeAnglesThreeAxes(SimTK::BodyRotationSequence, mot.rows[i][4] * d, SimTK::ZAxis,
+                                             mot.rows[i][5] * d, SimTK::XAxis, mot.rows[i][6] * d, SimTK::YAxis);
+    EXPECT_LT((~R * back).convertRotationToAngleAxis()[0], 1e-6) << "row " << i;
+    maxAngle = std::max({maxAngle, std::abs(mot.rows[i][4]), std::abs(mot.rows[i][5]), std::abs(mot.rows[i][6])});
+  }
+  EXPECT_GT(maxAngle, 0.01);  // the landing tips the box a little
+  EXPECT_EQ(mot.rows[0][4], 0.0);
 }
 
 TEST(FreeRoot, FallDetectionUsesTheHeightAlongTheUpAxis) {

@@ -40,9 +40,29 @@ OpenSimTable openSimCoordinates(const GaitResult& result) {
     src.push_back({result.table.column(col), c.rotational ? c.offset * 180.0 / kPi : c.offset, c.sign, 1.0});
     t.columns.push_back(c.clinical_name.empty() ? c.name : c.clinical_name);
   }
+  // A quaternion root (free or ball) has no rotation coordinate: its orientation is written as OpenSim's pelvis
+  // joint angles, body-fixed Z-X-Y (pelvis_tilt about z, pelvis_list about x, pelvis_rotation about y), from the
+  // recorded root quaternion.
+  long q[4] = {-1, -1, -1, -1};
+  for (const auto& b : result.model.bodies)
+    if (b.parent == "ground" && b.mobilizer != MobilizerType::Weld) {
+      if (b.mobilizer == MobilizerType::Free || b.mobilizer == MobilizerType::Ball)
+        for (int k = 0; k < 4; ++k) q[k] = result.findColumn(columns::rootOrientation(k));
+      break;
+    }
+  const bool rootAngles = q[0] >= 0 && q[1] >= 0 && q[2] >= 0 && q[3] >= 0;
+  if (rootAngles)
+    for (const char* n : {"pelvis_tilt", "pelvis_list", "pelvis_rotation"}) t.columns.push_back(n);
   for (std::size_t r = 0; r < result.table.rows(); ++r) {
     std::vector<double> row{result.table.at(r, 0)};
     for (const auto& s : src) row.push_back((result.table.at(r, s.column) - s.offset) / s.sign);
+    if (rootAngles) {
+      const SimTK::Rotation R(SimTK::Quaternion(result.table.at(r, q[0]), result.table.at(r, q[1]),
+                                                result.table.at(r, q[2]), result.table.at(r, q[3])));
+      const SimTK::Vec3 a = R.convertThreeAxesRotationToThreeAngles(SimTK::BodyRotationSequence, SimTK::ZAxis,
+                                                                     SimTK::XAxis, SimTK::YAxis);
+      for (int k = 0; k < 3; ++k) row.push_back(a[k] * 180.0 / kPi);
+    }
     t.rows.push_back(std::move(row));
   }
   return t;
