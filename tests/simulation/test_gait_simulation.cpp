@@ -73,7 +73,7 @@ TEST(GaitSimulation, UnknownInitialCoordinateNamesFileAndKey) {
     FAIL();
   } catch (const InputError& e) {
     const std::string m = e.what();
-    EXPECT_NE(m.find("controller.yaml"), std::string::npos) << m;
+    EXPECT_NE(m.find("controller.yaml:"), std::string::npos) << m;  // with line and column
     EXPECT_NE(m.find("initial_state.joints_deg.hip_x"), std::string::npos) << m;
     EXPECT_NE(m.find("hip_l"), std::string::npos) << m;  // lists the known coordinates
   }

@@ -7,6 +7,7 @@
 #include "bioloco/control/ReflexControllerComponent.h"
 #include "bioloco/core/Units.h"
 #include "bioloco/io/InputError.h"
+#include "bioloco/io/YamlNode.h"
 #include "bioloco/simulation/FallDetector.h"
 #include "bioloco/simulation/GaitRecorder.h"
 #include "bioloco/simulation/GaitStatistics.h"
@@ -75,8 +76,13 @@ GaitSimulation::GaitSimulation(const std::string& modelPath, const std::string& 
     if (!model.findCoordinate(name)) {
       std::string known;
       for (const auto& c : model.coordinates) known += (known.empty() ? "" : ", ") + c.name;
-      throw InputError(controllerPath + ": key 'initial_state.joints_deg." + name + "': unknown coordinate '" +
-                       name + "' in model " + modelPath + "; known: " + known);
+      std::string where = controllerPath;  // FILE:LINE:COL of the key when the file says where
+      try {
+        where = YamlNode::loadFile(controllerPath)["initial_state"]["joints_deg"][name].location();
+      } catch (const std::exception&) {
+      }
+      throw InputError(where + ": key 'initial_state.joints_deg." + name + "': unknown coordinate '" + name +
+                       "' in model " + modelPath + "; known: " + known);
     }
   build(model, controllers);
 }
