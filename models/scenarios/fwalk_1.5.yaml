@@ -2,7 +2,7 @@
 # (walk_1.25_default.yaml) as in the paper section 6; every MTU parameter free, head-stability and upper-body
 # orientation terms on.
 # Run: bioloco optimize models/scenarios/fwalk_1.5.yaml --out results/opt_fwalk_1.5 --threads 2
-# Objective: docs/optimizer.md; the Table 1 campaign: docs/table1.md.
+# Objective: docs/optimizer.md.
 format: bioloco-scenario/1
 name: fwalk_1.5
 model: ../gh2010_walker.yaml

@@ -1,7 +1,7 @@
 # nwalk (paper Table 1): walking at 1.25 m/s on the default GH2010 walker, continued from walk_1.25_default.yaml
 # with every MTU parameter free (RF included) and the head-stability and upper-body orientation terms on.
 # Run: bioloco optimize models/scenarios/nwalk_1.25.yaml --out results/opt_nwalk_1.25 --threads 2
-# Objective: docs/optimizer.md; the Table 1 campaign: docs/table1.md.
+# Objective: docs/optimizer.md.
 format: bioloco-scenario/1
 name: nwalk_1.25
 model: ../gh2010_walker.yaml

@@ -2,7 +2,7 @@
 # (walk_1.25_default.yaml) as in the paper section 6; every MTU parameter free, head-stability and upper-body
 # orientation terms on.
 # Run: bioloco optimize models/scenarios/swalk_1.0.yaml --out results/opt_swalk_1.0 --threads 2
-# Objective: docs/optimizer.md; the Table 1 campaign: docs/table1.md.
+# Objective: docs/optimizer.md.
 format: bioloco-scenario/1
 name: swalk_1.0
 model: ../gh2010_walker.yaml
