@@ -2,6 +2,7 @@
 // hand (the computation is in each test's comment). Excitations are not clamped here (the MTUs do that).
 //   ./build/tests/bioloco_tests --gtest_filter='ReflexLaws.*'
 #include "bioloco/control/ReflexLaws.h"
+#include "bioloco/core/Units.h"
 
 #include <gtest/gtest.h>
 
@@ -11,7 +12,7 @@ namespace bioloco {
 namespace {
 
 using R = ReflexRole;
-constexpr double kDeg = M_PI / 180;
+constexpr double kDeg = kRadPerDeg;
 constexpr double kTol = 1e-15;  // a few ulp of the hand values (decimal inputs are not exact in binary)
 
 ReflexLegState leg(GaitPhase phase, double start_s) {

@@ -17,6 +17,7 @@
 #include "bioloco/io/AtomicFile.h"
 #include "bioloco/io/InputError.h"
 #include "bioloco/io/YamlNode.h"
+#include "bioloco/core/Units.h"
 
 namespace bioloco {
 namespace {
@@ -118,7 +119,7 @@ OptimizationScenario parse(const YamlNode& root, const std::string& base_dir) {
   w.w_cot = ob.getDouble("w_cot", w.w_cot, Range::nonNegative());
   w.failure_cost = ob.getDouble("failure_cost", w.failure_cost, Range::positive());
   w.w_upright = ob.getDouble("w_upright", w.w_upright, Range::nonNegative());
-  w.upright_target_rad = ob.getDouble("upright_target_deg", 0.0, Range::closed(-45, 45)) * 3.14159265358979323846 / 180;
+  w.upright_target_rad = ob.getDouble("upright_target_deg", 0.0, Range::closed(-45, 45)) * kRadPerDeg;
   w.w_head = ob.getDouble("w_head", w.w_head, Range::nonNegative());
   if (ob.has("effort_model")) {
     const std::string m = ob.getChoice("effort_model", {"metabolic", "torque", "activation"});

@@ -30,6 +30,7 @@
 
 #include "bioloco/io/AtomicFile.h"
 #include "bioloco/render/DisplayGuard.h"
+#include "bioloco/core/Units.h"
 
 namespace bioloco {
 
@@ -276,7 +277,7 @@ void GaitScene::setCamera(CameraMode mode, const SimTK::Vec3& f, double x_min, d
   vtkCamera* c = impl_->renderer->GetActiveCamera();
   const double view_angle = 30.0, aspect = double(impl_->o.width) / impl_->o.height;
   c->SetViewAngle(view_angle);
-  const double t = std::tan(view_angle / 2 * 3.14159265358979323846 / 180);
+  const double t = std::tan(view_angle / 2 * kRadPerDeg);
   switch (mode) {
     case CameraMode::Side: {
       const double cx = 0.5 * (x_min + x_max), w = std::max(x_max - x_min + 1.2, 2.0);
