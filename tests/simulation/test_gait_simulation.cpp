@@ -194,6 +194,17 @@ TEST(WalkerRegression, SwalkWalksFiveSecondsNearOneMeterPerSecond) {
   EXPECT_GE(s.steps, 6);
 }
 
+TEST(WalkerRegression, FwalkWalksFiveSecondsNearOneAndAHalfMetersPerSecond) {
+  const GaitSimulation sim(src("models/gh2010_walker.yaml"), src("models/controllers/fwalk_1.5.yaml"));
+  SimulationOptions o;
+  o.duration_s = 5.0;
+  o.record_interval_s = 0;
+  const SimulationSummary s = sim.run(o);
+  EXPECT_EQ(s.status, "ok") << s.reason;
+  EXPECT_NEAR(s.mean_speed_mps, 1.5, 0.1);
+  EXPECT_GE(s.steps, 8);
+}
+
 TEST(WalkerRegression, HandTunedControllerWalksTheLiteralGh2010Model) {
   SimulationOptions o;  // the literal model is stiff: an error-controlled integrator
   o.integrator = IntegratorKind::SemiExplicitEuler2;
