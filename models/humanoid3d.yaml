@@ -270,8 +270,19 @@ muscles:
   set: muscles/gh2010.yaml
   options: {fiber_damping: 0.1}          # [numerics] GH2010: none (0); as models/gh2010_walker.yaml
   legs:
-    - {suffix: _r, joints: {hip: hip_r, knee: knee_r, ankle: ankle_r}}
-    - {suffix: _l, joints: {hip: hip_l, knee: knee_l, ankle: ankle_l}}
+    - {suffix: _r, foot: foot_r, joints: {hip: hip_r, knee: knee_r, ankle: ankle_r}}
+    - {suffix: _l, foot: foot_l, joints: {hip: hip_l, knee: knee_l, ankle: ankle_l}}
+
+# What the gait controllers and measures need (docs/model_format.md, `gait:`). [inferred] The upper-body
+# orientation Theta runs from the hip-joint midpoint on the pelvis (hips at [hamner] (-0.0707, -0.0661, +-0.0835))
+# to the trunk's COM (its frame origin [wang]); the head point is the head's COM, the neck joint [wang]
+# (0.01014, 0.22271, 0) plus the head COM offset [wang] (0.0415, 0.0859, 0), on the trunk; the leg length is the
+# straight hip-ankle distance of this model (0.8259 m, tests/model/test_humanoid3d.cpp).
+gait:
+  trunk_body: trunk
+  theta_base: {body: pelvis, station_m: [-0.0707, -0.0661, 0]}
+  head_station_m: [0.05164, 0.30861, 0]
+  leg_length_m: 0.8259
 
 # Soft joint limits, GH2010's law (Geyer & Herr 2010; hmodel/nms_model.mdl). The sagittal hip, knee and ankle get GH2010's limits
 # (inner angles) and stiffness [paper §3, gh2010]. The other DOFs get Wang's stops [wang] (degrees of the raw q, so

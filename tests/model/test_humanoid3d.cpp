@@ -10,6 +10,8 @@
 #include <string>
 
 #include "../support/TestFiles.h"
+#include "bioloco/control/ControllerSetup.h"
+#include "bioloco/control/ReflexControllerWiring.h"
 #include "bioloco/core/Units.h"
 #include "bioloco/io/InputError.h"
 #include "bioloco/model/MusculoskeletalModel.h"
@@ -432,6 +434,30 @@ TEST(Contact3d, SlidingFrictionDeceleratesAtMuGInBothHorizontalDirections) {
     EXPECT_LT(std::hypot(across[0], across[2]), 1e-4) << dir;  // 3e-5 m/s on the diagonal: the box tips slightly
     // It has stopped by 0.2 s (stick again).
     EXPECT_LT(std::hypot(at(0.2)[0], at(0.2)[2]), 0.01) << dir;
+  }
+}
+
+}  // namespace
+}  // namespace bioloco
+
+namespace bioloco {
+namespace {
+
+TEST(Humanoid3d, TheReflexControllerWiresToBothLegsFromTheGaitBlock) {
+  const ModelDescription d = loadModelDescription(test::sourcePath("models/humanoid3d.yaml"));
+  const MusculoskeletalModel model(d);
+  const ControllerSetup c = loadControllerSetup(test::sourcePath("models/controllers/walk_1.25_default.yaml"));
+  const ReflexControllerWiring w = wireReflexController(model, c.parameters);
+  EXPECT_EQ(w.leg_length_m, 0.8259);
+  EXPECT_EQ(w.trunk_body, model.getBody("trunk").getMobilizedBodyIndex());
+  EXPECT_EQ(w.trunk_base_body, model.getBody("pelvis").getMobilizedBodyIndex());
+  for (int leg = 0; leg < 2; ++leg) {
+    EXPECT_EQ(w.legs[leg].mtus.size(), 8u);
+    ASSERT_FALSE(w.legs[leg].contact_stations.empty());
+    for (const auto& p : w.legs[leg].contact_stations) {
+      EXPECT_EQ(p.body, model.getBody(leg == 0 ? "foot_r" : "foot_l").getMobilizedBodyIndex());
+      EXPECT_GT(p.radius_m, 0.0);  // the heel and ball spheres sense contact with their radius
+    }
   }
 }
 
