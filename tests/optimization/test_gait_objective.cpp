@@ -41,6 +41,18 @@ TEST(GaitObjective, PaperTermsByHand) {
   EXPECT_NEAR(t.cost, t.speed + t.effort + t.upright + t.head, 1e-12);
 }
 
+TEST(GaitObjective, ServoTorquesEnterTheEffortAsThePapersJR) {
+  SimulationSummary s = walked();
+  const GaitObjective obj(GaitObjectiveWeights{}, 80, 10);
+  const double without = obj.evaluate(s).effort;
+  s.servo_torque_squared_mean = 250;  // N²·m²
+  const GaitObjectiveTerms t = obj.evaluate(s);
+  EXPECT_EQ(t.J_R_N2m2, 250);
+  // w_e (w_M J_M + w_R J_R + w_L J_L) with w_R = 1: the servo term adds 0.004/80 · 250 = 0.0125.
+  EXPECT_NEAR(t.effort - without, 0.004 / 80 * 250, 1e-12);
+  EXPECT_NEAR(t.effort, 0.004 / 80 * (100 * 320.8 + 250 + 0.5 * 40), 1e-12);
+}
+
 TEST(GaitObjective, FallChargesTheLostTime) {
   SimulationSummary s = walked();
   s.status = "fell";

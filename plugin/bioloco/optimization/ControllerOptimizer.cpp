@@ -104,7 +104,7 @@ OptimizationScenario parse(const YamlNode& root, const std::string& base_dir) {
   }
 
   const YamlNode ob = root["objective"];
-  ob.expectKeys({"target_speed_mps"}, {"w_speed", "w_fall", "w_effort", "w_M", "w_L", "w_cot", "failure_cost",
+  ob.expectKeys({"target_speed_mps"}, {"w_speed", "w_fall", "w_effort", "w_M", "w_L", "w_R", "w_cot", "failure_cost",
                                        "w_upright", "upright_target_deg", "w_head", "effort_model"});
   GaitObjectiveWeights& w = s.objective;
   w.target_speed_mps = ob.getDouble("target_speed_mps", Range::closed(-10, 10));
@@ -116,6 +116,7 @@ OptimizationScenario parse(const YamlNode& root, const std::string& base_dir) {
   }
   w.w_M = ob.getDouble("w_M", w.w_M, Range::nonNegative());
   w.w_L = ob.getDouble("w_L", w.w_L, Range::nonNegative());
+  w.w_R = ob.getDouble("w_R", w.w_R, Range::nonNegative());
   w.w_cot = ob.getDouble("w_cot", w.w_cot, Range::nonNegative());
   w.failure_cost = ob.getDouble("failure_cost", w.failure_cost, Range::positive());
   w.w_upright = ob.getDouble("w_upright", w.w_upright, Range::nonNegative());

@@ -33,11 +33,13 @@ GaitObjectiveTerms GaitObjective::evaluate(const SimulationSummary& s) const {
     case GaitObjectiveWeights::EffortModel::SquaredActivation: t.J_M_W = s.activation_squared_mean; break;
   }
   t.J_L_N2m2 = s.limit_torque_squared_mean;
+  t.J_R_N2m2 = s.servo_torque_squared_mean;
   t.cost_of_transport = s.cost_of_transport_J_per_kg_m;
   const double dv = s.mean_speed_mps - weights_.target_speed_mps;
   t.speed = weights_.w_speed * dv * dv * T;
   t.fall = s.fell ? weights_.w_fall * std::max(0.0, duration_s_ - s.fall_time_s) : 0.0;
-  t.effort = w_e_ * (weights_.w_M * t.J_M_W + weights_.w_L * t.J_L_N2m2);
+  // Without servos J_R = 0 and w_M·J_M + 0 + w_L·J_L is bit for bit the two-term sum.
+  t.effort = w_e_ * (weights_.w_M * t.J_M_W + weights_.w_R * t.J_R_N2m2 + weights_.w_L * t.J_L_N2m2);
   t.cot = weights_.w_cot != 0 ? weights_.w_cot * t.cost_of_transport : 0.0;
   const double th = weights_.upright_target_rad;
   const double leanError2 = s.trunk_lean_squared_mean_rad2 - 2 * th * s.trunk_lean_mean_rad + th * th;

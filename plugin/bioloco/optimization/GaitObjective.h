@@ -15,12 +15,14 @@
  *                                                   duration; 0 without a fall. w_fall per s. Keep
  *                                                   w_fall ≥ w_speed·max(v*², (v_max − v*)²) so that falling
  *                                                   early never pays.
- *   J_effort = w_e · (w_M·J_M + w_L·J_L)             the paper's effort: J_M = Ḃ + E_muscles/T_sim (W; the
- *                                                   summary's (metabolic + basal energy)/T_sim), J_L the mean
- *                                                   squared soft-limit torque (N²·m²), w_M = 100, w_L = 0.5,
- *                                                   w_e = 0.004/M (M = model mass, kg). The paper's w_R·J_R
- *                                                   term (non-sagittal torques) has no DOF in the planar
- *                                                   walker and is left out.
+ *   J_effort = w_e · (w_M·J_M + w_R·J_R + w_L·J_L)   the paper's effort (§5.1): J_M = Ḃ + E_muscles/T_sim (W;
+ *                                                   the summary's (metabolic + basal energy)/T_sim), J_R the
+ *                                                   mean Σ τ² of the controllers' joint-servo torques (N²·m²;
+ *                                                   the DOFs other than the sagittal hip, knee and ankle, which
+ *                                                   the MTUs drive; 0 in the planar walker, which has no
+ *                                                   servos), J_L the mean squared soft-limit torque (N²·m²),
+ *                                                   w_M = 100, w_R = 1, w_L = 0.5, w_e = 0.004/M (M = model
+ *                                                   mass, kg).
  *   J_cot    = w_cot · CoT                           optional cost of transport (J/(kg·m)); w_cot = 0 by default.
  *   J_upright = w_upright · mean((Θ − Θ*)²) · T_sim  upper-body orientation: Θ the trunk lean (rad, forward +)
  *                                                   sampled every 10 ms, Θ* the target (scenario
@@ -51,6 +53,7 @@ struct GaitObjectiveWeights {
   double w_effort = -1;
   double w_M = 100;                 ///< metabolic weight inside J_effort (paper)
   double w_L = 0.5;                 ///< soft-limit torque weight inside J_effort (paper)
+  double w_R = 1;                   ///< joint-servo torque weight inside J_effort (paper)
   double w_cot = 0;                 ///< per J/(kg·m)
   double w_upright = 0;             ///< per rad² per simulated s (upper-body orientation)
   double upright_target_rad = 0;    ///< Θ* (rad, forward lean +)
@@ -68,6 +71,7 @@ struct GaitObjectiveTerms {
   std::string status;               ///< the summary's status (ok | fell | unstable) or "exception"
   std::string message;              ///< reason of a failure
   double mean_speed_mps = 0, simulated_time_s = 0, J_M_W = 0, J_L_N2m2 = 0, cost_of_transport = 0;
+  double J_R_N2m2 = 0;  ///< mean Σ τ² of the joint-servo torques
 };
 
 class GaitObjective {
