@@ -416,3 +416,29 @@ TEST(ControllerOptimizer, AScenarioComponentNamingABodyTheModelLacksFailsAtTheSt
 
 }  // namespace
 }  // namespace bioloco
+
+namespace bioloco {
+namespace {
+
+TEST(ControllerOptimizer, FixedValuesAreSetInTheInitialControllerAndChecked) {
+  const std::string base = src("models/scenarios");
+  const OptimizationScenario s = parseOptimizationScenario(
+      pushScenario("fixed: {delays_s.hip: 0, delays_s.knee: 0, delays_s.ankle: 0, delays_s.contact: 0}\n"), "f.yaml",
+      base);
+  EXPECT_EQ(s.initial_controller.parameters.delay_hip_s, 0.0);
+  EXPECT_EQ(s.initial_controller.parameters.delay_ankle_s, 0.0);
+  EXPECT_EQ(s.initial_controller.parameters.delay_contact_s, 0.0);
+  try {
+    parseOptimizationScenario(pushScenario("fixed: {delays_s.hips: 0}\n"), "f.yaml", base);
+    FAIL();
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("f.yaml:"), std::string::npos) << m;
+    EXPECT_NE(m.find("fixed.delays_s.hips"), std::string::npos) << m;
+    EXPECT_NE(m.find("delays_s.hip"), std::string::npos) << m;  // did you mean
+  }
+  EXPECT_THROW(parseOptimizationScenario(pushScenario("fixed: {delays_s.hip: 5}\n"), "f.yaml", base), InputError);
+}
+
+}  // namespace
+}  // namespace bioloco

@@ -220,7 +220,7 @@ ModelDescription parse(const YamlNode& root, const std::string& base_dir) {
   // Muscles: the set instantiated per leg.
   if (root.has("muscles")) {
     const YamlNode m = root["muscles"];
-    m.expectKeys({"set", "legs"}, {"options"});
+    m.expectKeys({"set", "legs"}, {"options", "strength"});
     const YamlNode setNode = m["set"];
     const std::filesystem::path rel = setNode.asString();
     d.muscle_set_path = (rel.is_absolute() ? rel : std::filesystem::path(base_dir) / rel).lexically_normal().string();
@@ -228,6 +228,20 @@ ModelDescription parse(const YamlNode& root, const std::string& base_dir) {
       throw setNode.error("muscle set file '" + d.muscle_set_path + "' not found");
     d.muscle_set = loadMuscleSet(d.muscle_set_path);
     if (m.has("options")) applyMuscleOptions(m["options"], &d.muscle_set.curves);
+    if (m.has("strength")) {  // weakness experiments (paper §6): F0 of named MTU types scaled in every leg
+      const YamlNode s = m["strength"];
+      if (!s.isMap()) throw s.error("expected a map from muscle-set names to F0 factors, e.g. {GAS: 0.25}");
+      for (const std::string& type : s.keys()) {
+        MusculotendonParameters* found = nullptr;
+        std::string known;
+        for (auto& mp : d.muscle_set.muscles) {
+          if (mp.name == type) found = &mp;
+          known += (known.empty() ? "" : ", ") + mp.name;
+        }
+        if (!found) throw s[type].error("unknown muscle type '" + type + "' in " + d.muscle_set_path + "; known: " + known);
+        found->max_isometric_force_N *= s.getDouble(type, {0.0, 10.0, true});
+      }
+    }
     const YamlNode legs = sequence(m, "legs");
     std::set<std::string> suffixes;
     for (std::size_t i = 0; i < legs.size(); ++i) {

@@ -59,7 +59,7 @@ double median(std::vector<double> v) {
 
 OptimizationScenario parse(const YamlNode& root, const std::string& base_dir) {
   root.expectKeys({"format", "model", "controller", "free", "simulation", "objective", "cmaes"},
-                  {"name", "description", "components"});
+                  {"name", "description", "components", "fixed"});
   root.expectFormat("bioloco-scenario/1");
   OptimizationScenario s;
   s.file = root.file();
@@ -69,6 +69,21 @@ OptimizationScenario parse(const YamlNode& root, const std::string& base_dir) {
   if (!fs::exists(s.model_path)) throw root["model"].error("no such file: " + s.model_path);
   if (!fs::exists(s.controller_path)) throw root["controller"].error("no such file: " + s.controller_path);
   s.initial_controller = loadControllerSetup(s.controller_path);
+  // Values the scenario sets in the initial controller before the search (e.g. zero neural delays for the
+  // paper's ablation); parameter-space names, file units, within the loader's ranges.
+  if (root.has("fixed")) {
+    const YamlNode fx = root["fixed"];
+    if (!fx.isMap()) throw fx.error("expected a map from controller parameter names to values");
+    for (const std::string& name : fx.keys()) {
+      ControllerParameterInfo info;
+      try {
+        info = ReflexControllerParameterSpace::info(s.initial_controller, name);
+      } catch (const InputError& e) {
+        throw fx[name].error(e.what());
+      }
+      ReflexControllerParameterSpace::set(s.initial_controller, name, fx.getDouble(name, Range::closed(info.min, info.max)));
+    }
+  }
   // Further controller components every sample is simulated with (e.g. pushes: docs/optimizer.md).
   if (root.has("components")) s.components = parseControllerComponents(root["components"], base_dir);
 
