@@ -11,7 +11,8 @@ namespace {
 const char* kHelp =
     "usage: bioloco simulate MODEL.yaml --controller CONTROLLER.yaml --out DIR [options]\n"
     "\n"
-    "Simulates the model driven by the reflex controller from the controller file's initial state.\n"
+    "Simulates the model driven by the controller file (a reflex controller or a composition of components:\n"
+    "docs/controller_format.md) from the file's initial state.\n"
     "  --duration S          simulated time (default 10)\n"
     "  --integrator NAME     fixed_see | see2 | rkm | rk3 | cpodes | fixed_rk2; default: the model file's\n"
     "                        simulation: block if it has one (gh2010_walker_literal.yaml: see2 1e-3), else fixed_see\n"

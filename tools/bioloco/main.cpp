@@ -9,7 +9,7 @@
 namespace {
 
 const bioloco::cli::Command kCommands[] = {
-    {"simulate", "simulate a walker model with a reflex controller; writes time series and summary.yaml",
+    {"simulate", "simulate a model with a controller (reflex, PD servos, compositions); writes time series and summary.yaml",
      bioloco::cli::runSimulate},
     {"optimize", "optimize controller parameters of a scenario with CMA-ES (threads, checkpoints, --resume)",
      bioloco::cli::runOptimize},
