@@ -271,3 +271,78 @@ TEST(ControllerComponent, ReportsItsParameterTableAndWhatItSenses) {
 
 }  // namespace
 }  // namespace bioloco
+
+namespace bioloco {
+namespace {
+
+TEST(JointPdServoGlobal, APitchServoMeasuresTheBodysGlobalAngleAndRate) {
+  const std::string dir = test::freshOutputDir("global_pd");
+  const GaitSimulation sim(src("models/gh2010_walker.yaml"), writeFile(dir, "g.yaml",
+      "format: bioloco-composition/1\ncomponents:\n  - type: joint_pd\n    servos:\n"
+      "      - {coordinate: hip_r, global: {body: hat, axis: z, sign: -1}, kp_Nm_per_rad: 100, kd_Nms_per_rad: 10, "
+      "target_deg: 0}\n"));
+  const auto& servo = dynamic_cast<const JointPdServo&>(sim.controllers().component(0));
+  SimTK::State s = sim.model().defaultState();
+  const SimTK::MobilizedBody& hat = sim.model().getRootBody();
+  hat.setOneQ(s, 0, 0.1);  // the HAT pitched 0.1 rad about +z (backward for the walker)
+  hat.setOneU(s, 0, 0.2);  // at 0.2 rad/s
+  sim.model().getSystem().realize(s, SimTK::Stage::Velocity);
+  // y axis of the HAT = (−sin 0.1, cos 0.1, 0): pitch atan2(sin 0.1, cos 0.1) = 0.1 rad; rate ω_z = 0.2 rad/s;
+  // τ = −1 · (100 · (0 − 0.1) − 10 · 0.2) = 10 + 2 = 12 N·m on hip_r.
+  EXPECT_NEAR(servo.torque(s, 0), 12.0, 1e-12);
+}
+
+TEST(JointPdServoGlobal, ARollServoOnTheFreePelvisOfThe3dHumanoid) {
+  const std::string dir = test::freshOutputDir("global_pd3d");
+  const GaitSimulation sim(src("models/humanoid3d.yaml"), writeFile(dir, "g.yaml",
+      "format: bioloco-composition/1\ncomponents:\n  - type: joint_pd\n    servos:\n"
+      "      - {coordinate: hip_adduction_r, global: {body: pelvis, axis: x}, kp_Nm_per_rad: 300, "
+      "kd_Nms_per_rad: 30, target_deg: 5}\n"));
+  const auto& servo = dynamic_cast<const JointPdServo&>(sim.controllers().component(0));
+  SimTK::State s = sim.model().defaultState();
+  const SimTK::MobilizedBody& pelvis = sim.model().getRootBody();
+  pelvis.setQToFitRotation(s, SimTK::Rotation(0.2, SimTK::XAxis));  // rolled 0.2 rad about forward +x
+  pelvis.setUToFitAngularVelocity(s, SimTK::Vec3(0.3, 0, 0));
+  sim.model().getSystem().realize(s, SimTK::Stage::Velocity);
+  // roll atan2(sin 0.2, cos 0.2) = 0.2 rad; τ = 300 · (5° − 0.2 rad) − 30 · 0.3.
+  EXPECT_NEAR(servo.torque(s, 0), 300 * (5 * kRadPerDeg - 0.2) - 30 * 0.3, 1e-9);
+}
+
+TEST(JointPdServoGlobal, StanceAndSwingGainsFollowTheReflexControllersPhases) {
+  const std::string dir = test::freshOutputDir("phase_pd");
+  const std::string walk = src("models/controllers/walk_1.25_default.yaml");
+  std::string initial = test::readFile(walk);
+  initial = initial.substr(initial.find("initial_state:"));
+  const GaitSimulation sim(src("models/gh2010_walker.yaml"), writeFile(dir, "p.yaml",
+      "format: bioloco-composition/1\ncomponents:\n  - {type: reflex, file: " + walk + "}\n  - type: joint_pd\n"
+      "    servos:\n"
+      "      - {coordinate: trunk_pitch, kp_Nm_per_rad: 10, kd_Nms_per_rad: 1, target_deg: 2, leg: _r,\n"
+      "         stance: {kp_Nm_per_rad: 50, kd_Nms_per_rad: 5, target_deg: 4}}\n"
+      "      - {coordinate: trunk_pitch, kp_Nm_per_rad: 10, kd_Nms_per_rad: 1, target_deg: 2, leg: _l,\n"
+      "         stance: {kp_Nm_per_rad: 50, kd_Nms_per_rad: 5, target_deg: 4}}\n" + initial));
+  const auto& servo = dynamic_cast<const JointPdServo&>(sim.controllers().component(1));
+  const GaitPhaseSource* phases = sim.controllers().gaitPhases();
+  ASSERT_NE(phases, nullptr);
+  SimTK::State s = sim.makeInitialState();
+  sim.model().getSystem().realize(s, SimTK::Stage::Velocity);
+  const auto& c = sim.model().getCoordinate("trunk_pitch");
+  const double th = c.angle(sim.model().getMatter(), s), w = c.angularVelocity(sim.model().getMatter(), s);
+  int stanceLegs = 0;
+  for (int leg = 0; leg < 2; ++leg) {
+    const bool stance = isStance(phases->phase(s, leg));
+    stanceLegs += stance;
+    const double expected = stance ? 50 * (4 * kRadPerDeg - th) - 5 * w : 10 * (2 * kRadPerDeg - th) - 1 * w;
+    EXPECT_NEAR(servo.torque(s, leg), expected, 1e-12) << "leg " << leg << (stance ? " (stance)" : " (swing)");
+  }
+  EXPECT_EQ(stanceLegs, 1);  // the shipped initial state: one foot on the ground, so both gain sets are checked
+  // A leg suffix the model lacks is an error with the file and key.
+  const std::string m = expectInputError(src("models/gh2010_walker.yaml"), writeFile(dir, "bad.yaml",
+      "format: bioloco-composition/1\ncomponents:\n  - type: joint_pd\n    servos:\n"
+      "      - {coordinate: hip_r, kp_Nm_per_rad: 1, kd_Nms_per_rad: 1, target_deg: 0, leg: _x,\n"
+      "         stance: {kp_Nm_per_rad: 1, kd_Nms_per_rad: 1, target_deg: 0}}\n"));
+  EXPECT_NE(m.find("bad.yaml:5:"), std::string::npos) << m;
+  EXPECT_NE(m.find("_x"), std::string::npos) << m;
+}
+
+}  // namespace
+}  // namespace bioloco

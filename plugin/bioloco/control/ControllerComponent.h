@@ -71,6 +71,10 @@ class ControllerComponent {
   virtual void initialize(SimTK::State& state) const {}
   /** Largest integrator step the component tolerates (s), e.g. its smallest neural delay. */
   virtual double maxStepSize() const { return std::numeric_limits<double>::infinity(); }
+  /** Called by the composition once every component is built, with the composition's gait state machine
+   *  (nullptr when none), for components whose laws depend on the gait phase (e.g. PD servos with stance and swing
+   *  gains, paper §4.4). */
+  virtual void bindGaitPhases(const GaitPhaseSource* phases) {}
   /** The component's gait state machine, if it has one. */
   virtual const GaitPhaseSource* gaitPhases() const { return nullptr; }
 };

@@ -130,6 +130,7 @@ ControllerComposition::ControllerComposition(MusculoskeletalModel& model, const 
     }
     if (!phases_) phases_ = c.gaitPhases();
   }
+  for (const auto& c : components_) c->bindGaitPhases(phases_);
   sourceOfChannel_.assign(driver.size(), nullptr);
   int drivers = 0;
   const ExcitationSource* single = nullptr;

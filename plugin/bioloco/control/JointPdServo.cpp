@@ -18,12 +18,32 @@ JointPdServoParameters parseJointPdServoParameters(const YamlNode& entry) {
     const YamlNode s = servos[i];
     PdServoParameters sp;
     if (s.has("target_deg")) {  // rotational
-      s.expectKeys({"coordinate", "kp_Nm_per_rad", "kd_Nms_per_rad", "target_deg"}, {"max_torque_Nm"});
+      s.expectKeys({"coordinate", "kp_Nm_per_rad", "kd_Nms_per_rad", "target_deg"},
+                   {"max_torque_Nm", "global", "leg", "stance"});
       sp.kp = s.getDouble("kp_Nm_per_rad", Range::nonNegative());
       sp.kd = s.getDouble("kd_Nms_per_rad", Range::nonNegative());
       sp.target = s.getDouble("target_deg", Range::closed(-360, 360)) * kRadPerDeg;
       sp.target_is_angle = true;
       if (s.has("max_torque_Nm")) sp.max_torque = s.getDouble("max_torque_Nm", Range::positive());
+      if (s.has("global")) {
+        const YamlNode g = s["global"];
+        g.expectKeys({"body", "axis"}, {"sign"});
+        sp.global_body = g.getString("body");
+        const std::string axis = g.getChoice("axis", {"x", "y", "z"});
+        sp.global_axis = axis[0] - 'x';
+        sp.global_sign = g.getDouble("sign", 1.0, Range::closed(-1, 1));
+        if (sp.global_sign != 1 && sp.global_sign != -1) throw g["sign"].error("expected 1 or -1");
+      }
+      if (s.has("stance") != s.has("leg"))
+        throw s.error(s.has("leg") ? "a servo with 'leg:' needs its 'stance:' gains" : "'stance:' gains need a 'leg:'");
+      if (s.has("leg")) {
+        sp.leg = s.getString("leg");
+        const YamlNode st = s["stance"];
+        st.expectKeys({"kp_Nm_per_rad", "kd_Nms_per_rad", "target_deg"});
+        sp.stance_kp = st.getDouble("kp_Nm_per_rad", Range::nonNegative());
+        sp.stance_kd = st.getDouble("kd_Nms_per_rad", Range::nonNegative());
+        sp.stance_target = st.getDouble("target_deg", Range::closed(-360, 360)) * kRadPerDeg;
+      }
     } else {  // translational
       s.expectKeys({"coordinate", "kp_N_per_m", "kd_Ns_per_m", "target_m"}, {"max_force_N"});
       sp.kp = s.getDouble("kp_N_per_m", Range::nonNegative());
@@ -76,6 +96,23 @@ JointPdServo::JointPdServo(MusculoskeletalModel& model, const JointPdServoParame
                        "; known: " + known);
     }
     coordinates_.push_back(model.getCoordinate(s.coordinate));
+    const std::string where = !s.where.empty() ? s.where + ": " : (source.empty() ? std::string() : source + ": ");
+    if (s.global_body.empty()) {
+      globalBodies_.emplace_back();
+    } else if (!model.getDescription().findBody(s.global_body)) {
+      throw InputError(where + "component '" + parameters_.name + "': global body '" + s.global_body +
+                       "' is not in model " + model.getDescription().file);
+    } else {
+      globalBodies_.push_back(model.getBody(s.global_body).getMobilizedBodyIndex());
+    }
+    int leg = -1;
+    const auto& legs = model.getDescription().legs;
+    for (std::size_t k = 0; k < legs.size(); ++k)
+      if (!s.leg.empty() && legs[k].suffix == s.leg) leg = static_cast<int>(k);
+    if (!s.leg.empty() && leg < 0)
+      throw InputError(where + "component '" + parameters_.name + "': leg '" + s.leg + "' is not a leg suffix of model " +
+                       model.getDescription().file);
+    legs_.push_back(leg);
   }
   ServoForceHandle(model.updForces(), new Impl(model.getMatter(), *this));
 }
@@ -104,14 +141,34 @@ std::vector<ComponentParameter> JointPdServo::parameterTable() const {
     out.push_back({k + (rotational ? "kd_Nms_per_rad" : "kd_Ns_per_m"), s.kd, rotational ? "N·m·s/rad" : "N·s/m", 0});
     out.push_back({k + (rotational ? "target_deg" : "target_m"), rotational ? s.target / kRadPerDeg : s.target,
                    rotational ? "deg" : "m", rotational ? -360.0 : -1e3, rotational ? 360.0 : 1e3});
+    if (!s.leg.empty()) {
+      out.push_back({k + "stance.kp_Nm_per_rad", s.stance_kp, "N·m/rad", 0});
+      out.push_back({k + "stance.kd_Nms_per_rad", s.stance_kd, "N·m·s/rad", 0});
+      out.push_back({k + "stance.target_deg", s.stance_target / kRadPerDeg, "deg", -360.0, 360.0});
+    }
   }
   return out;
 }
 
 double JointPdServo::torque(const SimTK::State& s, int i) const {
   const PdServoParameters& p = parameters_.servos[i];
-  const JointCoordinate& c = coordinates_[i];
-  const double tau = p.kp * (p.target - c.angle(*matter_, s)) - p.kd * c.angularVelocity(*matter_, s);
+  const bool stance = legs_[i] >= 0 && phases_ && legs_[i] < phases_->numLegs() && isStance(phases_->phase(s, legs_[i]));
+  const double kp = stance ? p.stance_kp : p.kp, kd = stance ? p.stance_kd : p.kd;
+  const double target = stance ? p.stance_target : p.target;
+  double tau;
+  if (globalBodies_[i].isValid()) {
+    const SimTK::MobilizedBody& b = matter_->getMobilizedBody(globalBodies_[i]);
+    const SimTK::Rotation& R = b.getBodyRotation(s);
+    const SimTK::Vec3 x = R.x(), y = R.y();
+    const double angle = p.global_axis == 0 ? std::atan2(y[2], y[1])     // roll: y about +x
+                         : p.global_axis == 2 ? std::atan2(-y[0], y[1])  // pitch: y about +z
+                                              : std::atan2(-x[2], x[0]); // heading: x about +y
+    const double rate = b.getBodyAngularVelocity(s)[p.global_axis];
+    tau = p.global_sign * (kp * (target - angle) - kd * rate);
+  } else {
+    const JointCoordinate& c = coordinates_[i];
+    tau = kp * (target - c.angle(*matter_, s)) - kd * c.angularVelocity(*matter_, s);
+  }
   return std::max(-p.max_torque, std::min(p.max_torque, tau));
 }
 

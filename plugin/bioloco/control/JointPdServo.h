@@ -11,6 +11,20 @@
  *     servos:
  *       - {coordinate: hip_r, kp_Nm_per_rad: 2000, kd_Nms_per_rad: 100, target_deg: 180}
  *       - {coordinate: pelvis_tx, kp_N_per_m: 10, kd_Ns_per_m: 1, target_m: 0, max_force_N: 50}
+ *       - coordinate: subtalar_r            # paper §4.4: the coronal ankle holds the foot's global orientation
+ *         global: {body: foot_r, axis: x, sign: 1}
+ *         kp_Nm_per_rad: 30
+ *         kd_Nms_per_rad: 3
+ *         target_deg: 0
+ *         leg: _r                           # two states switched at foot strike (§4.4): stance / swing gains
+ *         stance: {kp_Nm_per_rad: 120, kd_Nms_per_rad: 10, target_deg: 0}
+ *
+ * `global:` measures, instead of the coordinate, the orientation of a body about a ground axis (x forward: roll,
+ * the coronal plane; y up: heading, the transverse plane; z: pitch, the sagittal plane) — the angle of the body's y
+ * axis about x or z, of its x axis about y — and its angular velocity about that axis; τ = sign·(k_p·(θ_target − θ)
+ * − k_d·θ̇) then acts on the coordinate (sign −1 when a positive coordinate torque turns the body the other way,
+ * e.g. a stance hip turning the pelvis). `leg:` (a model leg's suffix) switches between the entry's own gains and
+ * target in swing and its `stance:` ones while that leg is in stance, by the composition's gait state machine.
  */
 #include <memory>
 #include <string>
@@ -33,6 +47,14 @@ struct PdServoParameters {
   double max_torque = std::numeric_limits<double>::infinity();  ///< |τ| limit (N·m or N)
   /** Where the coordinate was named ("FILE:LINE:COL: key 'PATH'"), for errors at wiring time; may be empty. */
   std::string where;
+  /** `global:` — measure body `global_body`'s orientation about ground axis `global_axis` (0 x, 1 y, 2 z) instead
+   *  of the coordinate; `global_sign` maps the torque onto the coordinate. Empty body: the coordinate itself. */
+  std::string global_body;
+  int global_axis = 0;
+  double global_sign = 1;
+  /** `leg:` — the model leg (suffix) whose stance uses the `stance:` gains; empty: one set of gains. */
+  std::string leg;
+  double stance_kp = 0, stance_kd = 0, stance_target = 0;
 };
 
 struct JointPdServoParameters {
@@ -61,6 +83,8 @@ class JointPdServo : public ControllerComponent {
   double jointTorqueSquared(const SimTK::State& state) const override;
   /** The torque servo `i` applies in `state` (N·m or N, on the inner angle); Stage::Velocity. */
   double torque(const SimTK::State& state, int i) const;
+  /** The composition's gait state machine, for servos with a `leg:` (called once all components are built). */
+  void bindGaitPhases(const GaitPhaseSource* phases) override { phases_ = phases; }
   const JointPdServoParameters& parameters() const { return parameters_; }
 
  private:
@@ -68,6 +92,9 @@ class JointPdServo : public ControllerComponent {
   JointPdServoParameters parameters_;
   std::vector<JointCoordinate> coordinates_;
   const SimTK::SimbodyMatterSubsystem* matter_ = nullptr;
+  std::vector<SimTK::MobilizedBodyIndex> globalBodies_;  // per servo (invalid: the coordinate itself)
+  std::vector<int> legs_;                                // per servo (−1: no phase switching)
+  const GaitPhaseSource* phases_ = nullptr;
 };
 
 }  // namespace bioloco
