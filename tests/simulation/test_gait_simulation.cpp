@@ -205,6 +205,17 @@ TEST(WalkerRegression, FwalkWalksFiveSecondsNearOneAndAHalfMetersPerSecond) {
   EXPECT_GE(s.steps, 8);
 }
 
+TEST(WalkerRegression, VfwalkWalksFiveSecondsNearOneSeventyFiveMetersPerSecond) {
+  const GaitSimulation sim(src("models/gh2010_walker.yaml"), src("models/controllers/vfwalk_1.75.yaml"));
+  SimulationOptions o;
+  o.duration_s = 5.0;
+  o.record_interval_s = 0;
+  const SimulationSummary s = sim.run(o);
+  EXPECT_EQ(s.status, "ok") << s.reason;
+  EXPECT_NEAR(s.mean_speed_mps, 1.75, 0.1);
+  EXPECT_GE(s.steps, 10);
+}
+
 TEST(WalkerRegression, HandTunedControllerWalksTheLiteralGh2010Model) {
   SimulationOptions o;  // the literal model is stiff: an error-controlled integrator
   o.integrator = IntegratorKind::SemiExplicitEuler2;
