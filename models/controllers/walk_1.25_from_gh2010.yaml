@@ -15,7 +15,8 @@ provenance:
   tool: "bioloco optimize"
   scenario: "models/scenarios/walk_1.25.yaml"
   scenario_name: "walk_1.25"
-  model: "models/gh2010_walker.yaml"
+  model: "models/gh2010_walker_literal.yaml"
+  model_at_the_time: "models/gh2010_walker.yaml (the literal GH2010 model, renamed since)"
   initial_controller: "models/controllers/gh2010_walk.yaml"
   seed: 1
   population_size: 16

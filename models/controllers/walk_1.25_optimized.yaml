@@ -13,7 +13,8 @@ provenance:
   tool: "bioloco optimize"
   scenario: "models/scenarios/walk_1.25_from_balance.yaml"
   scenario_name: "walk_1.25_from_balance"
-  model: "models/gh2010_walker.yaml"
+  model: "models/gh2010_walker_literal.yaml"
+  model_at_the_time: "models/gh2010_walker.yaml (the literal GH2010 model, renamed since)"
   initial_controller: "models/controllers/gh2010_walk_balance.yaml"
   seed: 1
   population_size: 16

@@ -103,6 +103,18 @@ int runCli(const std::string& args) {
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
 }
 
+TEST(SimulateCommand, NumbersOutsideTheirFiniteRangeAreBadInputAndWriteNothing) {
+  const std::string out = tmpDir("cli_ranges");
+  const std::string base = "simulate " + src("models/gh2010_walker.yaml") + " --controller " +
+                           src("models/controllers/walk_1.25_default.yaml") + " --out " + out + "/run ";
+  // inf and huge durations once overflowed the chunk count; nan slipped through comparisons.
+  for (const char* bad : {"--duration inf", "--duration 3e7", "--duration nan", "--record-interval nan",
+                          "--record-interval 1e-9", "--fixed-step 1", "--fixed-step 0", "--accuracy -1"}) {
+    EXPECT_EQ(runCli(base + bad), 2) << bad;
+    EXPECT_FALSE(std::filesystem::exists(out + "/run/summary.yaml")) << bad;
+  }
+}
+
 TEST(SimulateCommand, WritesTimeSeriesThenSummary) {
   const std::string out = tmpDir("cli_ok");
   ASSERT_EQ(runCli("simulate " + src("models/gh2010_walker.yaml") + " --controller " +

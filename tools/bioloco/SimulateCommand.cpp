@@ -3,6 +3,7 @@
 
 #include "CommandLine.h"
 #include "bioloco/simulation/GaitResult.h"
+#include "bioloco/core/NumberFormat.h"
 #include "bioloco/simulation/GaitSimulation.h"
 
 namespace bioloco::cli {
@@ -38,8 +39,14 @@ int runSimulate(int argc, char** argv) {
   if (cl.positional().size() != 1) throw InputError("expected one model file\n" + std::string(kHelp));
   const std::string model = cl.positional()[0], controller = cl.require("--controller"), out = cl.require("--out");
   SimulationOptions o;
+  // Every number is checked against a finite range, so a run cannot silently overflow or never end.
+  auto inRange = [](const char* option, double v, double lo, double hi, const char* unit) {
+    if (!(v >= lo && v <= hi))
+      throw InputError(std::string(option) + ": " + formatDoubleExact(v) + " is outside [" + formatDoubleExact(lo) + ", " +
+                       formatDoubleExact(hi) + "] " + unit);
+  };
   o.duration_s = cl.getDouble("--duration", o.duration_s);
-  if (!(o.duration_s > 0)) throw InputError("--duration must be > 0");
+  inRange("--duration", o.duration_s, 1e-3, 1e5, "s");
   if (cl.has("--integrator") && !parseIntegratorKind(cl.get("--integrator", ""), &o.integrator))
     throw InputError("--integrator: unknown '" + cl.get("--integrator", "") + "' (" + integratorKindNames() + ")");
   const GaitSimulation sim(model, controller);
@@ -49,8 +56,9 @@ int runSimulate(int argc, char** argv) {
   o.fixed_step_s = cl.getDouble("--fixed-step", o.fixed_step_s);
   o.record_interval_s = cl.getDouble("--record-interval", o.record_interval_s);
   o.stop_on_fall = !cl.has("--no-stop-on-fall");
-  if (!(o.accuracy > 0) || !(o.fixed_step_s > 0) || o.record_interval_s < 0)
-    throw InputError("--accuracy and --fixed-step must be > 0, --record-interval ≥ 0");
+  inRange("--accuracy", o.accuracy, 1e-12, 1.0, "(relative)");
+  inRange("--fixed-step", o.fixed_step_s, 1e-6, 0.05, "s");
+  if (o.record_interval_s != 0) inRange("--record-interval", o.record_interval_s, 1e-4, o.duration_s, "s (or 0: summary only)");
 
   prepareResultFolder(out);  // a stale summary must not vouch for this run
   char setting[64];
