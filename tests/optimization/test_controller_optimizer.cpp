@@ -257,6 +257,40 @@ TEST(ControllerOptimizer, KillAndResumeEqualsUninterruptedRun) {
   EXPECT_THROW(ControllerOptimizer(testScenario(), missing, synthetic).run(), InputError);
 }
 
+TEST(ControllerOptimizer, ResumeRefusesAChangedProblemAndSaysWhatChanged) {
+  const std::string dir = tmpDir("resume_changed");
+  ControllerOptimizerOptions first = quietOptions(dir, 1);
+  first.max_generations = 1;
+  ControllerOptimizer(testScenario(), first, synthetic).run();
+  ControllerOptimizerOptions again = quietOptions(dir, 1);
+  again.resume = true;
+  auto refused = [&](const OptimizationScenario& s) -> std::string {
+    try {
+      ControllerOptimizer(s, again, synthetic).run();
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  // A changed duration, target speed or effort weight once resumed silently and mixed two problems' costs.
+  OptimizationScenario s = testScenario();
+  s.simulation.duration_s = 0.5;
+  EXPECT_NE(refused(s).find("simulation: see2/0.001/0.0008333333333333334/0.3/0.01 → see2/0.001/0.0008333333333333334/0.5/0.01"),
+            std::string::npos) << refused(s);
+  s = testScenario();
+  s.objective.target_speed_mps = 1.5;
+  EXPECT_NE(refused(s).find("objective: 1.25/"), std::string::npos) << refused(s);
+  s = testScenario();
+  s.objective.w_M = 5;
+  EXPECT_NE(refused(s).find("objective:"), std::string::npos);
+  s = testScenario();
+  s.initial_controller.parameters.G_GAS += 0.1;  // a fixed (not free) parameter of the initial controller
+  EXPECT_NE(refused(s).find("initial_controller:"), std::string::npos) << refused(s);
+  // The same problem resumes.
+  again.max_generations = 2;
+  EXPECT_EQ(ControllerOptimizer(testScenario(), again, synthetic).run().generations, 2);
+}
+
 TEST(ControllerOptimizer, FailedEvaluationsGetTheWorstCostAndTheRunContinues) {
   std::vector<std::string> lines;
   int calls = 0;

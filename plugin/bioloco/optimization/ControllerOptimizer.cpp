@@ -296,17 +296,88 @@ CmaEsOptions ControllerOptimizer::cmaesOptions() const {
   return o;
 }
 
+namespace {
+
+/** FNV-1a 64 of a file's bytes (hex), or "missing". */
+std::string fileHash(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return "missing";
+  std::uint64_t h = 1469598103934665603ull;
+  for (char c; in.get(c);) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+  char buf[20];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+std::string textHash(const std::string& text) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (char c : text) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+  char buf[20];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+std::string simulationFingerprint(const SimulationOptions& o) {
+  return toString(o.integrator) + "/" + g17(o.accuracy) + "/" + g17(o.fixed_step_s) + "/" + g17(o.duration_s) + "/" +
+         g17(o.check_interval_s);
+}
+
+}  // namespace
+
 std::string ControllerOptimizer::fingerprint() const {
+  // Everything that defines a sample's cost, as `key=value` entries separated by ';' (a resume with any difference
+  // is refused, and the message lists the entries that differ). Not included: max_generations (a resume may extend
+  // the run) and the thread/MPI layout (results do not depend on it).
   std::ostringstream f;
   f << "lambda=" << scenario_.population_size << ";seed=" << scenario_.seed << ";sigma=" << g17(scenario_.sigma)
     << ";bounds=" << static_cast<int>(scenario_.bounds_handling);
   for (const auto& p : scenario_.free)
     f << ";" << p.name << "@" << g17(p.initial) << "/" << g17(p.step) << "[" << g17(p.lower) << "," << g17(p.upper)
       << "]";
+  const GaitObjectiveWeights& w = scenario_.objective;
+  f << ";objective=" << g17(w.target_speed_mps) << "/" << g17(w.w_speed) << "/" << g17(w.w_fall) << "/"
+    << g17(w.w_effort) << "/" << g17(w.w_M) << "/" << g17(w.w_L) << "/" << g17(w.w_R) << "/" << g17(w.w_cot) << "/"
+    << g17(w.w_upright) << "/" << g17(w.upright_target_rad) << "/" << g17(w.w_head) << "/"
+    << static_cast<int>(w.effort_model) << "/" << g17(w.failure_cost);
+  f << ";simulation=" << simulationFingerprint(scenario_.simulation);
+  f << ";robust_to=";
+  for (const auto& o : scenario_.robust_to) f << simulationFingerprint(o) << ",";
+  f << ";model=" << fileHash(scenario_.model_path);
+  const ModelDescription model = loadModelDescription(scenario_.model_path);
+  f << ";muscle_set=" << (model.muscle_set_path.empty() ? "none" : fileHash(model.muscle_set_path));
+  f << ";initial_controller=" << textHash(writeControllerYaml(scenario_.initial_controller));
+  f << ";components=" << scenario_.components.size();
   return f.str();
 }
 
 namespace {
+
+/** The `key=value` entries of two fingerprints that differ, one per line. */
+std::string fingerprintDifferences(const std::string& a, const std::string& b) {
+  auto split = [](const std::string& s) {
+    std::vector<std::pair<std::string, std::string>> out;
+    std::stringstream ss(s);
+    for (std::string item; std::getline(ss, item, ';');) {
+      const auto eq = item.find('=');
+      const auto at = item.find('@');
+      const auto cut = eq != std::string::npos ? eq : at;
+      out.push_back(cut == std::string::npos ? std::make_pair(item, std::string()) :
+                    std::make_pair(item.substr(0, cut), item.substr(cut + 1)));
+    }
+    return out;
+  };
+  const auto x = split(a), y = split(b);
+  std::string diff;
+  for (const auto& [k, v] : x) {
+    const auto it = std::find_if(y.begin(), y.end(), [&](const auto& e) { return e.first == k; });
+    if (it == y.end()) diff += "\n  " + k + ": " + v + " → (absent)";
+    else if (it->second != v) diff += "\n  " + k + ": " + v + " → " + it->second;
+  }
+  for (const auto& [k, v] : y)
+    if (std::find_if(x.begin(), x.end(), [&](const auto& e) { return e.first == k; }) == x.end())
+      diff += "\n  " + k + ": (absent) → " + v;
+  return diff.empty() ? "\n  (the fingerprints differ in form: " + a + " vs " + b + ")" : diff;
+}
 
 struct Checkpoint {
   std::string fingerprint;
@@ -501,9 +572,9 @@ OptimizationResult ControllerOptimizer::run() {
   if (options_.resume) {
     Checkpoint loaded = readCheckpoint(checkpointPath);
     if (loaded.fingerprint != cp.fingerprint)
-      throw InputError(checkpointPath + ": the checkpoint was written for a different scenario (free parameters, " +
-                       "steps, bounds, λ, seed or σ differ)\n  checkpoint: " + loaded.fingerprint +
-                       "\n  scenario:   " + cp.fingerprint);
+      throw InputError(checkpointPath + ": the checkpoint was written for a different problem; --resume would mix "
+                       "the costs of two runs. What differs (checkpoint → now):" +
+                       fingerprintDifferences(loaded.fingerprint, cp.fingerprint));
     cp = std::move(loaded);
     es = std::make_unique<CmaEs>(CmaEs::deserialize(cmaOptions, cp.cmaes));
     if (es->generation() != cp.generation) throw InputError(checkpointPath + ": generation count mismatch");
