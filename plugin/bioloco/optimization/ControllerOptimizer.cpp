@@ -15,6 +15,7 @@
 
 #include "bioloco/control/ReflexControllerWiring.h"
 #include "bioloco/io/AtomicFile.h"
+#include "bioloco/io/FolderLock.h"
 #include "bioloco/io/InputError.h"
 #include "bioloco/io/YamlNode.h"
 #include "bioloco/core/Units.h"
@@ -557,6 +558,7 @@ OptimizationResult ControllerOptimizer::run() {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   if (options_.out_dir.empty()) throw InputError("the optimizer needs an output folder");
+  const FolderLock lock(options_.out_dir, "bioloco optimize");  // one writer per output folder
   const std::string checkpointPath = (fs::path(options_.out_dir) / "checkpoint.txt").string();
   const std::string bestPath = (fs::path(options_.out_dir) / "best_controller.yaml").string();
   const std::string historyPath = (fs::path(options_.out_dir) / "generations.csv").string();
