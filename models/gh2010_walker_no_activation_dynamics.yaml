@@ -61,7 +61,7 @@ bodies:
     com_m: [0.02, 0, 0]
     inertia_kgm2: [0.005, 0.005, 0.005]
 
-# GH2010 inner angles (geyer_herr_2010.md §1.2): 180 deg = straight hip/knee, 90 deg = neutral ankle; larger
+# GH2010 inner angles (Geyer & Herr 2010): 180 deg = straight hip/knee, 90 deg = neutral ankle; larger
 # = hip extension, knee extension, plantarflexion. With pins about z (counter-clockwise positive seen from +z):
 # q_hip = hip flexion -> phi = 180 - q; q_knee = -knee flexion -> phi = 180 + q; q_ankle = dorsiflexion ->
 # phi = 90 - q (the conventions of tests/muscle/LegRig.h). Trunk pitch is positive for a forward lean (GH2010
@@ -77,7 +77,7 @@ coordinates:
   - {name: knee_l, body: shank_l, q: 0, type: rotational, offset_deg: 180, sign: 1, clinical_name: knee_angle_l}
   - {name: ankle_l, body: foot_l, q: 0, type: rotational, offset_deg: 90, sign: -1, clinical_name: ankle_angle_l}
 
-# GH2010 ground contact, per point [code + mdl] (geyer_herr_2010.md §1.3).
+# GH2010 ground contact, per point [code + mdl] (Geyer & Herr 2010).
 contact:
   model: gh2010
   vertical_stiffness_BW_per_m: 100       # k_gy = BW/0.01 m = 78 480 N/m
@@ -114,7 +114,7 @@ gait:
   head_station_m: [0, 0.7, 0]
   leg_length_m: 1.0
 
-# GH2010 soft joint limits [code + mdl] (geyer_herr_2010.md §1.2), inner angles.
+# GH2010 soft joint limits [code + mdl] (Geyer & Herr 2010), inner angles.
 soft_limits:
   stiffness_Nm_per_deg: 0.3              # k_js
   max_velocity_deg_per_s: 30             # omega_max [numerics] GH2010: 1

@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Derives the human reference curves of `bioloco validate` (validation/data/*.csv) from shared/data/human_gait.
+"""Derives the human reference curves of `bioloco validate` (validation/data/*.csv) from local copies of the
+published gait datasets (Bovi et al. 2011 walking, Hamner & Delp 2013 running; folder given with --shared).
 
 One format for every file: 101 rows (0..100 % of the gait cycle, right foot strike to the next), columns
   percent_gait_cycle,

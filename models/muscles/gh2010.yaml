@@ -1,6 +1,6 @@
 # Geyer & Herr 2010 musculotendon set: the paper's 8 MTU types per leg (Wang et al. 2012, §3).
 #
-# Sources (see shared/reference/geyer_herr_2010.md §2):
+# Sources (Geyer & Herr 2010, IEEE TNSRE 18(3):263-273, and Geyer's hmodel Matlab/Simulink release):
 #   - Element laws and constants: Geyer & Herr, IEEE TNSRE 18(3), 2010, as implemented in Geyer's Simulink
 #     release (icoderaven/bio-opt hmodel/nms_model.mdl).
 #   - Muscle parameters and attachments: hmodel/nms_model_MechInit.m (identical in three public copies).
@@ -36,7 +36,7 @@ activation:
   min_excitation: 0.01            # GH2010 stimulation clamp [0.01, 1]
 
 metabolics:
-  model: paper                    # paper | opensim_bhargava2004 | umberger2010 (see docs/metabolics.md)
+  model: paper                    # paper | opensim_bhargava2004 | umberger2010 (see docs/muscle_model.md)
 
 muscles:
   SOL:

@@ -1,4 +1,4 @@
-// Model YAML builder, the GH2010 walker, and the GH2010 ground contact law (geyer_herr_2010.md §1).
+// Model YAML builder, the GH2010 walker, and the GH2010 ground contact law (Geyer & Herr 2010).
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// GH2010 soft joint limits (geyer_herr_2010.md §1.2).
+// GH2010 soft joint limits (Geyer & Herr 2010).
 #include <gtest/gtest.h>
 
 #include "bioloco/model/SoftJointLimitForce.h"

@@ -1,4 +1,4 @@
-// Metabolic rates against hand-computed values (paper §5.1 with Bhargava 2004 forms; metabolics.md §2).
+// Metabolic rates against hand-computed values (paper §5.1 with Bhargava 2004 forms; docs/muscle_model.md).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Element laws of the GH2010 Hill-type MTU (geyer_herr_2010.md §2.2 and §5 unit-test anchors).
+// Element laws of the GH2010 Hill-type MTU (Geyer & Herr 2010 and §5 unit-test anchors).
 #include <gtest/gtest.h>
 
 #include "bioloco/muscle/MuscleCurves.h"

@@ -1,4 +1,4 @@
-// Tests of bioloco::CmaEs against the reference evaluation counts of shared/reference/cmaes.md §5 and for bounds,
+// Tests of bioloco::CmaEs against the reference evaluation counts in docs/cmaes.md (from Hansen's tutorial and purecmaes.m) and for bounds,
 // determinism, checkpoint/resume and robustness. Reproduce the tables in docs/cmaes.md with
 //   ./build/tests/bioloco_tests --gtest_filter='CmaEs*'
 #include "bioloco/optimization/CmaEs.h"
@@ -19,7 +19,7 @@ using Cost = std::function<double(const VectorXd&)>;
 
 double sphere(const VectorXd& x) { return x.squaredNorm(); }
 
-// f = Σ 10^(6(i−1)/(n−1))·x_i², condition 1e6 (cmaes.md §5).
+// f = Σ 10^(6(i−1)/(n−1))·x_i², condition 1e6 (Hansen 2016).
 double ellipsoid(const VectorXd& x) {
   const Eigen::Index n = x.size();
   double f = 0;
@@ -41,7 +41,7 @@ double rastrigin(const VectorXd& x) {
   return f;
 }
 
-// Runs one CMA-ES without restarts until f ≤ 1e-8 (cmaes.md §5 settings); returns the evaluations used, or −1
+// Runs one CMA-ES without restarts until f ≤ 1e-8 (Hansen 2016 settings); returns the evaluations used, or −1
 // when another stop rule ended the run first.
 std::int64_t evaluationsToTarget(const Cost& f, const VectorXd& x0, double sigma0, std::uint64_t seed,
                                  std::int64_t max_evaluations) {
@@ -149,7 +149,7 @@ TEST(CmaEs, PerParameterInitialStds) {
   CmaEsOptions o;
   o.initial_stds = (VectorXd(3) << 0.1, 0.2, 0.4).finished();
   const CmaEs es(o, VectorXd::Zero(3));
-  const double sigma0 = std::sqrt((0.01 + 0.04 + 0.16) / 3);  // cmaes.md §2
+  const double sigma0 = std::sqrt((0.01 + 0.04 + 0.16) / 3);  // Hansen 2016
   EXPECT_DOUBLE_EQ(es.sigma(), sigma0);
   for (int i = 0; i < 3; ++i)
     EXPECT_NEAR(es.sigma() * std::sqrt(es.covariance()(i, i)), o.initial_stds(i), 1e-15);  // σ₀·D_i = std_i
@@ -170,7 +170,7 @@ TEST(CmaEs, RejectsInvalidUse) {
 }
 
 // ------------------------------------------------------------------------------------------------------------
-// Reference evaluation counts (cmaes.md §5: target f < 1e-8, σ0 = 0.5, no restarts, seeds 1..21, n = 10,
+// Reference evaluation counts (Hansen 2016: target f < 1e-8, σ0 = 0.5, no restarts, seeds 1..21, n = 10,
 // x0 = 1 for sphere/ellipsoid and 0 for Rosenbrock). Our RNG differs from NumPy's, so only the bands are
 // comparable, not the individual runs.
 
@@ -199,13 +199,13 @@ TEST(CmaEsBenchmark, Rosenbrock10D) {
 }
 
 TEST(CmaEsBenchmark, Sphere100D) {
-  // cmaes.md §5: λ = 17, 3 seeds, band 9500–12 000 (textbook 10 710 [10 591–10 897]).
+  // Hansen 2016: λ = 17, 3 seeds, band 9500–12 000 (textbook 10 710 [10 591–10 897]).
   const Benchmark b = runBenchmark("sphere100", sphere, VectorXd::Ones(100), 3, 30000);
   EXPECT_EQ(b.successes, 3);
   EXPECT_EQ(countInBand(b, 9500, 12000), 3);
 }
 
-// cmaes.md §5 marks this one slow/optional (band 3.3e5–4.5e5, 3 seeds, about 50 s); run it with
+// Hansen 2016 marks this one slow/optional (band 3.3e5–4.5e5, 3 seeds, about 50 s); run it with
 // --gtest_also_run_disabled_tests --gtest_filter='CmaEsBenchmark.DISABLED_Ellipsoid100D'.
 TEST(CmaEsBenchmark, DISABLED_Ellipsoid100D) {
   const Benchmark b = runBenchmark("ellipsoid100", ellipsoid, VectorXd::Ones(100), 3, 1000000);
@@ -214,7 +214,7 @@ TEST(CmaEsBenchmark, DISABLED_Ellipsoid100D) {
 }
 
 // ------------------------------------------------------------------------------------------------------------
-// Invariance (cmaes.md §5): CMA-ES uses ranks only, so exp(f) gives the identical trajectory.
+// Invariance (Hansen 2016): CMA-ES uses ranks only, so exp(f) gives the identical trajectory.
 
 TEST(CmaEsInvariance, MonotoneTransformGivesIdenticalTrajectory) {
   CmaEsOptions o;
@@ -382,7 +382,7 @@ TEST(CmaEsRobustness, StopsOnTolerancesAndLimits) {
 }
 
 // ------------------------------------------------------------------------------------------------------------
-// IPOP (cmaes.md §4): λ doubles at each restart; on the multimodal Rastrigin function the larger populations
+// IPOP (Hansen 2016): λ doubles at each restart; on the multimodal Rastrigin function the larger populations
 // find the global optimum that the default λ usually misses.
 
 TEST(CmaEsIpop, RestartsWithDoubledPopulationSolveRastrigin) {

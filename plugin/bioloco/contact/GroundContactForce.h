@@ -1,7 +1,7 @@
 #pragma once
 /** @file
- * GH2010's ground contact law (geyer_herr_2010.md §1.3) for all contact points of a model, as ONE Simbody
- * force element (one element per point would multiply the per-realization overhead, simbody_notes.md).
+ * GH2010's ground contact law (Geyer & Herr 2010) for all contact points of a model, as ONE Simbody
+ * force element (one element per point would multiply the per-realization overhead, the Simbody 3.7 sources).
  *
  * Per point, with penetration d = ground_height − (y − radius) of its lowest point and its velocity v:
  *   vertical (d > 0, ẏ < v_gy,max):  F_y = k_gy·d·(1 − ẏ/v_gy,max), else 0;
@@ -13,7 +13,7 @@
  * |F_t| > μ_stick·F_y; slide → stick when |v_t| < stick_velocity (new anchor); any → airborne when d ≤ 0.
  *
  * **Where the mode lives.** Mode and anchor of every point are one auto-update discrete variable of the State
- * (simbody_notes.md §3). Every realization evaluates the forces from (q, u) and the variable's value m₀, taking
+ * (the Simbody 3.7 sources). Every realization evaluates the forces from (q, u) and the variable's value m₀, taking
  * the transitions at that state first (so a touchdown or a slip acts within the step, without events); the
  * resulting mode g(q, u, m₀) is the variable's update value, which Simbody swaps in only at the start of the
  * next step, i.e. from the accepted end-of-step state. Trial and rejected steps therefore leave no trace, the

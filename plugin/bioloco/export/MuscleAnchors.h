@@ -1,7 +1,7 @@
 #pragma once
 /** @file
  * Where to draw each GH2010 MTU type. The GH2010 MTUs have no anatomical path (their length is a function of
- * joint angles, geyer_herr_2010.md §2), so for pictures and exports each MTU is a straight line between an
+ * joint angles, Geyer & Herr 2010), so for pictures and exports each MTU is a straight line between an
  * origin on its proximal segment and an insertion on its distal segment. The points are body-frame coordinates
  * (x forward, y up in the segment frame, origin at the segment's proximal joint; HAT origin at the hip) chosen by
  * eye for the GH2010 segment geometry (thigh and shank 0.5 m, foot heel −0.04 m and ball +0.16 m from the ankle):

@@ -67,7 +67,7 @@ struct ContactPointDescription {
   double radius_m = 0;
 };
 
-/** GH2010 ground contact law constants (geyer_herr_2010.md §1.3), per contact point. */
+/** GH2010 ground contact law constants (Geyer & Herr 2010), per contact point. */
 struct ContactModelDescription {
   /** Vertical stiffness k_gy (N/m). Resolved: either given in N/m or as body weights per metre. */
   std::optional<double> vertical_stiffness_N_per_m;

@@ -5,7 +5,7 @@
  * joint spring and one GroundContactForce for all contact points. The model owns the System and all force
  * handles; it is neither copyable nor movable (force elements keep references to its subsystems), so create it
  * with std::make_unique when it must move.
- * The general force subsystem runs single-threaded (simbody_notes.md §7). All simulation state is in the
+ * The general force subsystem runs single-threaded (the Simbody 3.7 sources). All simulation state is in the
  * SimTK::State; this object is immutable after construction except for the excitation source pointer.
  *
  * Units: SI throughout; named "inner angle" coordinates are GH2010 inner angles (rad in code, deg in setPose).

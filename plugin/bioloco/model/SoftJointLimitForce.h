@@ -4,7 +4,7 @@
  * be reported apart from muscle torques (the paper's J_L, §5.1, penalizes its square).
  *
  * In inner-angle terms (φ, see JointCoordinate), with stiffness k and velocity scale ω_max
- * (geyer_herr_2010.md §1.2):
+ * (Geyer & Herr 2010):
  *   above the upper limit: τ = −k·(φ − φ_up)·(1 + φ̇/ω_max), applied only while φ̇ > −ω_max;
  *   below the lower limit: τ =  k·(φ_low − φ)·(1 − φ̇/ω_max), applied only while φ̇ <  ω_max;
  * so the limit pushes back and damps, but never pulls. One Z state holds ∫τ² dt (N²·m²·s) for J_L.

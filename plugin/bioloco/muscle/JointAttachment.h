@@ -2,7 +2,7 @@
 /** @file
  * How a musculotendon unit spans one joint: moment arm and length contribution as functions of the joint's
  * GH2010 inner angle φ (rad; 180° = straight knee/hip, 90° = neutral ankle, larger φ = extension /
- * plantarflexion). Source: GH2010 (geyer_herr_2010.md §2.6) and the paper §3.1 (variable moment arm
+ * plantarflexion). Source: GH2010 (Geyer & Herr 2010) and the paper §3.1 (variable moment arm
  * τ = r·cos(θ − φ_max)·F at knee and ankle, constant at the hip).
  */
 #include <cmath>

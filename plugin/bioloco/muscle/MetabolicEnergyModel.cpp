@@ -100,7 +100,7 @@ MetabolicRates MetabolicEnergyModel::bhargava(const MetabolicInputs& in, double 
 }
 
 MetabolicRates MetabolicEnergyModel::umberger(const MetabolicInputs& in, double mass, double lambda) const {
-  // Umberger et al. 2003 / 2010 (metabolics.md §5). Rates per kg, then times the mass.
+  // Umberger et al. 2003 / 2010 (docs/muscle_model.md). Rates per kg, then times the mass.
   MetabolicRates r;
   const double S = 1.5;  // aerobic scaling
   const double u = in.excitation, a = in.activation;

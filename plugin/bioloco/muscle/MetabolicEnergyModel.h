@@ -3,8 +3,8 @@
  * Metabolic energy rate of a musculotendon unit, Ė = Ȧ + Ṁ + Ṡ + Ẇ (W), and the whole-body basal rate.
  *
  * Source: the paper §5.1 (Anderson 1999 extended by Bhargava et al. 2004); the functions f_A, f_M, g that the
- * paper leaves to its supplement follow Bhargava 2004 (`shared/reference/metabolics.md` §2). Every point where
- * the paper, SCONE and OpenSim differ is an option here (metabolics.md §6–7), with the paper's reading as the
+ * paper leaves to its supplement follow Bhargava et al. 2004 (J Biomech 37:81-88). Every point where
+ * the paper, SCONE and OpenSim differ is an option here (docs/muscle_model.md), with the paper's reading as the
  * default; MetabolicEnergyModelOptions::opensimBhargava2004() reproduces OpenSim 4.6's
  * Bhargava2004MuscleMetabolicsProbe defaults, and Umberger 2010 is a second model.
  */

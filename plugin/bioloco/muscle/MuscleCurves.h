@@ -3,7 +3,7 @@
  * Normalized Hill-type element laws of a musculotendon unit (MTU).
  *
  * Source: Geyer & Herr 2010 (GH2010), IEEE TNSRE 18(3), as implemented in Geyer's Simulink model
- * (`nms_model.mdl`); see `shared/reference/geyer_herr_2010.md` §2. The paper (Wang et al. 2012, §3.1) names
+ * (`nms_model.mdl`). The paper (Wang et al. 2012, §3.1) names
  * the elements but leaves their analytic forms to its (unavailable) supplement, so bioloco uses GH2010's forms
  * and makes every open choice a named option in MuscleCurveParameters.
  *
@@ -30,7 +30,7 @@ enum class TendonCurve {
   Thelen2003Exponential,
 };
 
-/** Constants and options of the element laws; defaults are GH2010's values (geyer_herr_2010.md §2.2).
+/** Constants and options of the element laws; defaults are GH2010's values (Geyer & Herr 2010).
  *  The muscle-set YAML file sets every value explicitly (`curves:` block); these defaults only document them. */
 struct MuscleCurveParameters {
   /** Tendon reference strain at which f_SE = 1 (GH2010 ε_ref = 0.04). */

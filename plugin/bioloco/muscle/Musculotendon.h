@@ -2,7 +2,7 @@
 /** @file
  * Contraction dynamics of a Hill-type MTU as a pure function (no Simbody state): given activation a,
  * normalized fiber length l̃ and MTU length, the force balance F_SE + F_BE = F_CE + F_PE gives f_V and, by
- * inverting the force–velocity law, the fiber velocity. Source: GH2010 mdl (geyer_herr_2010.md §2.3);
+ * inverting the force–velocity law, the fiber velocity. Source: GH2010 mdl (Geyer & Herr 2010);
  * the paper §3.1. Used by MusculotendonForce (the Simbody element) and by the equilibrium solver.
  */
 #include "bioloco/muscle/MuscleCurves.h"

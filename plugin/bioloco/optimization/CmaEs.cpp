@@ -118,7 +118,7 @@ CmaEs::CmaEs(const CmaEsOptions& options, int n, int lambda, int mu)
   if (n < 1) throw std::invalid_argument("CmaEs: dimension must be >= 1");
   if (lambda < 2) throw std::invalid_argument("CmaEs: population_size must be >= 2");
   if (mu < 1 || mu > lambda) throw std::invalid_argument("CmaEs: parent_number must be in [1, population_size]");
-  // Hansen 2016 Table 1 / cmaes.md §1, positive weights only: w_i ∝ ln(μ_w + ½) − ln i with μ_w = λ/2 (real) for
+  // Hansen 2016 Table 1, positive weights only: w_i ∝ ln(μ_w + ½) − ln i with μ_w = λ/2 (real) for
   // the default μ = ⌊λ/2⌋, i.e. ln((λ + 1)/2) − ln i as in the tutorial's eq. 49 and purecmaes.m (identical to
   // ln(μ + ½) − ln i for even λ), and μ_w = μ for any other parent number.
   const double mu_w = mu_ == lambda_ / 2 ? lambda_ / 2.0 : mu_;
@@ -163,7 +163,7 @@ CmaEs::CmaEs(const CmaEsOptions& options, const Eigen::VectorXd& x0)
     const auto& s = options_.initial_stds;
     if (s.size() != n_ || !s.allFinite() || s.minCoeff() <= 0)
       throw std::invalid_argument("CmaEs: initial_stds must be empty or n finite positive values");
-    sigma0_ = std::sqrt(s.squaredNorm() / n_);  // cmaes.md §2: σ₀ = √(mean std²), D_i = std_i/σ₀
+    sigma0_ = std::sqrt(s.squaredNorm() / n_);  // Hansen 2016: σ₀ = √(mean std²), D_i = std_i/σ₀
     D_ = s / sigma0_;
   } else {
     if (!(options_.initial_sigma > 0) || !std::isfinite(options_.initial_sigma))

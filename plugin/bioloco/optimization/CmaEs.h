@@ -4,9 +4,9 @@
  * IPOP restarts, for the controller optimizer.
  *
  * Source: N. Hansen, "The CMA Evolution Strategy: A Tutorial", arXiv:1604.00772 (2016), and its reference
- * implementation purecmaes.m, with the constants of `shared/reference/cmaes.md` §1 (no active update).
+ * implementation purecmaes.m, with the tutorial's default constants (Table 1; no active update).
  * Bounds: Hansen's piecewise quadratic transform (c-cmaes `boundary_transformation.c`) or SCONE's reflection
- * (cmaes.md §3). Restarts: IPOP, Auger & Hansen 2005 (cmaes.md §4). Stop rules: libcmaes/pycma (cmaes.md §4).
+ * (Hansen 2016). Restarts: IPOP, Auger & Hansen 2005 (Hansen 2016). Stop rules: libcmaes/pycma (Hansen 2016).
  * See docs/cmaes.md for the parameter space, defaults and measured evaluation counts.
  *
  * Usage (ask/tell; the caller may evaluate the λ samples in parallel):
@@ -47,7 +47,7 @@ enum class CmaEsBoundsHandling {
   kReflect,
 };
 
-/** Why a run stopped (cmaes.md §4). kNone while it is running. */
+/** Why a run stopped (Hansen 2016). kNone while it is running. */
 enum class CmaEsStopReason {
   kNone,
   kTargetCost,      ///< best cost ≤ CmaEsOptions::target_cost.
@@ -64,7 +64,7 @@ enum class CmaEsStopReason {
 /** Short name of a stop reason ("target_cost", "tol_fun", ...). */
 const char* toString(CmaEsStopReason reason);
 
-/** Options of CmaEs (Ceres-style options struct). Defaults follow Hansen 2016 Table 1 / cmaes.md §1 and §4.
+/** Options of CmaEs (Ceres-style options struct). Defaults follow Hansen 2016 Table 1 and its stop rules.
  *
  *  Parameter space: CMA-ES searches directly in the caller's parameter units; there is no hidden affine
  *  rescaling. The sample distribution is N(m, σ²·C) with C = B·D²·Bᵀ. The overall step size σ carries the units
@@ -81,7 +81,7 @@ struct CmaEsOptions {
   double initial_sigma = 0.3;
   /** Per-parameter initial standard deviations std_i > 0 (units of parameter i), or empty. When set (size n), the
    *  initial distribution is N(x0, diag(std²)) through σ₀ = √(mean_i std_i²) and C₀ = diag(D_i²) with
-   *  D_i = std_i/σ₀ (so σ₀·D_i = std_i; cmaes.md §2, SCONE's pattern), and initial_sigma is ignored.
+   *  D_i = std_i/σ₀ (so σ₀·D_i = std_i; Hansen 2016, SCONE's pattern), and initial_sigma is ignored.
    *  SCONE's shorthand: std_i = max(0.1·|x0_i|, 0.01), or (ub_i − lb_i)/4 with bounds only. Default empty. */
   Eigen::VectorXd initial_stds;
   /** Lower / upper bounds (parameter units), both empty (unbounded, default) or both of size n with
@@ -209,7 +209,7 @@ class CmaEs {
   void updateStopReason(const std::vector<double>& costs, bool eigen_ok);
 
   CmaEsOptions options_;
-  // Constants (Hansen 2016 Table 1; cmaes.md §1).
+  // Constants (Hansen 2016 Table 1; Hansen 2016).
   int n_ = 0, lambda_ = 0, mu_ = 0;
   Eigen::VectorXd weights_;
   double mueff_ = 0, cs_ = 0, ds_ = 0, cc_ = 0, c1_ = 0, cmu_ = 0, chi_n_ = 0;

@@ -1,6 +1,6 @@
 #pragma once
 /** @file
- * The controller optimizer's objective (Wang et al. 2012 §5; shared/reference/wang2012_controller.md §9) as
+ * The controller optimizer's objective (Wang et al. 2012 §5) as
  * named, documented terms computed from a SimulationSummary. The paper maximizes the return
  * R = Σ_t r(s_t) − w_e·J_effort with r = −Σ_i K_i; bioloco minimizes the cost J = −R, written as
  *
