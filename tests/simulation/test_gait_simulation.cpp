@@ -195,37 +195,28 @@ TEST(WalkerRegression, ShippedControllerAlsoWalksWithAnErrorControlledIntegrator
   expectWalksFiveSeconds("models/gh2010_walker.yaml", "models/controllers/walk_1.25_default.yaml", o);
 }
 
-TEST(WalkerRegression, SwalkWalksFiveSecondsNearOneMeterPerSecond) {
-  const GaitSimulation sim(src("models/gh2010_walker.yaml"), src("models/controllers/swalk_1.0.yaml"));
+// The Table 1 controllers on the default walker: 5 s, no fall, at their target speed ±0.1 m/s.
+void expectWalksFiveSecondsAt(const std::string& controller, double speed_mps, int min_steps) {
+  const GaitSimulation sim(src("models/gh2010_walker.yaml"), src(controller));
   SimulationOptions o;
   o.duration_s = 5.0;
   o.record_interval_s = 0;
   const SimulationSummary s = sim.run(o);
   EXPECT_EQ(s.status, "ok") << s.reason;
-  EXPECT_NEAR(s.mean_speed_mps, 1.0, 0.1);
-  EXPECT_GE(s.steps, 6);
+  EXPECT_NEAR(s.mean_speed_mps, speed_mps, 0.1);
+  EXPECT_GE(s.steps, min_steps);
+}
+
+TEST(WalkerRegression, SwalkWalksFiveSecondsNearOneMeterPerSecond) {
+  expectWalksFiveSecondsAt("models/controllers/swalk_1.0.yaml", 1.0, 6);
 }
 
 TEST(WalkerRegression, FwalkWalksFiveSecondsNearOneAndAHalfMetersPerSecond) {
-  const GaitSimulation sim(src("models/gh2010_walker.yaml"), src("models/controllers/fwalk_1.5.yaml"));
-  SimulationOptions o;
-  o.duration_s = 5.0;
-  o.record_interval_s = 0;
-  const SimulationSummary s = sim.run(o);
-  EXPECT_EQ(s.status, "ok") << s.reason;
-  EXPECT_NEAR(s.mean_speed_mps, 1.5, 0.1);
-  EXPECT_GE(s.steps, 8);
+  expectWalksFiveSecondsAt("models/controllers/fwalk_1.5.yaml", 1.5, 8);
 }
 
 TEST(WalkerRegression, VfwalkWalksFiveSecondsNearOneSeventyFiveMetersPerSecond) {
-  const GaitSimulation sim(src("models/gh2010_walker.yaml"), src("models/controllers/vfwalk_1.75.yaml"));
-  SimulationOptions o;
-  o.duration_s = 5.0;
-  o.record_interval_s = 0;
-  const SimulationSummary s = sim.run(o);
-  EXPECT_EQ(s.status, "ok") << s.reason;
-  EXPECT_NEAR(s.mean_speed_mps, 1.75, 0.1);
-  EXPECT_GE(s.steps, 10);
+  expectWalksFiveSecondsAt("models/controllers/vfwalk_1.75.yaml", 1.75, 10);
 }
 
 TEST(WalkerRegression, HandTunedControllerWalksTheLiteralGh2010Model) {

@@ -74,13 +74,6 @@ class BodyPush::Impl : public SimTK::Force::Custom::Implementation {
   const BodyPush& owner_;
 };
 
-namespace {
-class PushForceHandle : public CustomForceHandle {
- public:
-  PushForceHandle(SimTK::GeneralForceSubsystem& f, SimTK::Force::Custom::Implementation* i) : CustomForceHandle(f, i) {}
-};
-}  // namespace
-
 BodyPush::BodyPush(MusculoskeletalModel& model, const BodyPushParameters& p) : parameters_(p) {
   if (!model.getDescription().findBody(p.body)) {
     std::string known;
@@ -91,7 +84,7 @@ BodyPush::BodyPush(MusculoskeletalModel& model, const BodyPushParameters& p) : p
   const SimTK::MobilizedBody& body = model.getBody(p.body);
   const SimTK::Vec3 station =
       p.at_com ? body.getDefaultMassProperties().getMassCenter() : p.station_m;
-  PushForceHandle(model.updForces(), new Impl(model.getMatter(), body.getMobilizedBodyIndex(), station, *this));
+  AnonymousForceHandle(model.updForces(), new Impl(model.getMatter(), body.getMobilizedBodyIndex(), station, *this));
 }
 
 SimTK::Vec3 BodyPush::force(double t) const {

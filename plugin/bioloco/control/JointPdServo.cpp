@@ -75,14 +75,6 @@ class JointPdServo::Impl : public SimTK::Force::Custom::Implementation {
   const JointPdServo& owner_;
 };
 
-namespace {
-class ServoForceHandle : public CustomForceHandle {
- public:
-  ServoForceHandle(SimTK::GeneralForceSubsystem& forces, SimTK::Force::Custom::Implementation* impl)
-      : CustomForceHandle(forces, impl) {}
-};
-}  // namespace
-
 JointPdServo::JointPdServo(MusculoskeletalModel& model, const JointPdServoParameters& parameters,
                            const std::string& source)
     : parameters_(parameters), matter_(&model.getMatter()) {
@@ -114,7 +106,7 @@ JointPdServo::JointPdServo(MusculoskeletalModel& model, const JointPdServoParame
                        model.getDescription().file);
     legs_.push_back(leg);
   }
-  ServoForceHandle(model.updForces(), new Impl(model.getMatter(), *this));
+  AnonymousForceHandle(model.updForces(), new Impl(model.getMatter(), *this));
 }
 
 JointPdServo::~JointPdServo() = default;

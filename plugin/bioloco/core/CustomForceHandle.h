@@ -25,4 +25,12 @@ class CustomForceHandle : public SimTK::Force::Custom {
   const SimTK::Force::Custom::Implementation* implementation_;
 };
 
+/** A CustomForceHandle for an implementation that needs no handle methods of its own (the component that adds it
+ *  keeps what it needs): adopting the implementation into the subsystem is all it does. */
+class AnonymousForceHandle : public CustomForceHandle {
+ public:
+  AnonymousForceHandle(SimTK::GeneralForceSubsystem& forces, SimTK::Force::Custom::Implementation* implementation)
+      : CustomForceHandle(forces, implementation) {}
+};
+
 }  // namespace bioloco

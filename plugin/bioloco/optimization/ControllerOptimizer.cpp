@@ -299,23 +299,22 @@ CmaEsOptions ControllerOptimizer::cmaesOptions() const {
 
 namespace {
 
-/** FNV-1a 64 of a file's bytes (hex), or "missing". */
-std::string fileHash(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return "missing";
-  std::uint64_t h = 1469598103934665603ull;
-  for (char c; in.get(c);) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
-  char buf[20];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
-}
-
+/** FNV-1a 64 of a text (hex). */
 std::string textHash(const std::string& text) {
   std::uint64_t h = 1469598103934665603ull;
   for (char c : text) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
   char buf[20];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
   return buf;
+}
+
+/** textHash of a file's bytes, or "missing". */
+std::string fileHash(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return "missing";
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  return textHash(bytes.str());
 }
 
 std::string simulationFingerprint(const SimulationOptions& o) {

@@ -5,8 +5,6 @@
  * squared acceleration, Σ τ² of the sagittal muscle torques (hip, knee, ankle of each leg), Σ a² of the MTUs and
  * Σ τ² of the controllers' joint-servo torques (the paper's J_R).
  */
-#include <array>
-#include <utility>
 #include <vector>
 
 #include <Simbody.h>
