@@ -1,6 +1,9 @@
 # Push-robust walking (paper section 6): nwalk's scenario with 100 N, 0.4 s pushes on the HAT during every
 # evaluation, forward or backward (the planar walker cannot feel sideways pushes), every 2-3 s from 2 s on; the
-# same seeded schedule for every sample. The paper reports a stiffer, more crouched gait.
+# same seeded schedule for every sample. The paper reports a stiffer, more crouched gait. The shipped nwalk falls at
+# 3.34 s under this push entry (bioloco simulate models/gh2010_walker.yaml --controller C.yaml --duration 20, with
+# C.yaml a bioloco-composition/1 file listing {type: reflex, file: walk_1.25_default.yaml}, this push entry with
+# last_s: 19, and walk_1.25_default.yaml's initial_state).
 # Run: bioloco optimize models/scenarios/nwalk_push_1.25.yaml --out results/opt_nwalk_push_1.25 --threads 2
 # Objective: docs/optimizer.md.
 format: bioloco-scenario/1

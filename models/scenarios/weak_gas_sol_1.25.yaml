@@ -1,5 +1,6 @@
 # GAS & SOL weak (Wang et al. 2012 §6): 1.25 m/s on gh2010_walker_weak_gas_sol.yaml (F0 x 0.25), from nwalk
-# (which falls at 2.1 s on it). The paper reports a mild crouch.
+# (which falls at 2.14 s on it: bioloco simulate models/gh2010_walker_weak_gas_sol.yaml --controller
+# models/controllers/walk_1.25_default.yaml --duration 5). The paper reports a mild crouch.
 # Run: bioloco optimize models/scenarios/weak_gas_sol_1.25.yaml --out results/opt_weak_gas_sol_1.25 --threads 2
 # Objective: docs/optimizer.md.
 format: bioloco-scenario/1
