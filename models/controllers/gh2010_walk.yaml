@@ -3,7 +3,8 @@
 # Geyer & Herr 2010 walking reflex gains under the paper's control laws (Wang et al. 2012, §4.1-4.3).
 #
 # Source: Geyer's release (icoderaven/bio-opt hmodel/nms_model_ControlInit.m), as tabulated in
-# Geyer & Herr 2010 Table I and that release, mapped onto the parameters of Wang et al. 2012 §4.2-4.3. Differences from GH2010 itself, all from the paper's text:
+# Geyer & Herr 2010 Table I and that release (the "Geyer code" values),
+# mapped onto the parameters of Wang et al. 2012 §4.2-4.3. Differences from GH2010 itself, all from the paper's text:
 # no load scaling of the hip PD laws (the lead leg owns the upper body instead), no 0.7 factor on GLU, no
 # contralateral-load VAS inhibition; RF is new (pre-stimulation only). GH2010 has no d_SI (swing initiation
 # only at double stance) and no stance preparation: d_SI = 10 and d_SP = -10 switch those conditions off.
