@@ -277,8 +277,10 @@ muscles:
 # orientation Theta runs from the hip-joint midpoint on the pelvis (hips at [hamner] (-0.0707, -0.0661, +-0.0835))
 # to the trunk's COM (its frame origin [wang]); the head point is the head's COM, the neck joint [wang]
 # (0.01014, 0.22271, 0) plus the head COM offset [wang] (0.0415, 0.0859, 0), on the trunk; the leg length is the
-# straight hip-ankle distance of this model (0.8259 m, tests/model/test_humanoid3d.cpp).
+# straight hip-ankle distance of this model (0.8259 m, tests/model/test_humanoid3d.cpp). The gait's sagittal plane
+# turns with the pelvis heading (paper §4.4; SIMBICON's character frame, Yin et al. 2007).
 gait:
+  heading_body: pelvis
   trunk_body: trunk
   theta_base: {body: pelvis, station_m: [-0.0707, -0.0661, 0]}
   head_station_m: [0.05164, 0.30861, 0]

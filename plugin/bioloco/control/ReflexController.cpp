@@ -103,23 +103,27 @@ class ReflexController::Impl : public SimTK::Force::Custom::Implementation, publ
   }
 
   // ---- Sensors ----
-  double trunkLean(const State& s, double* rate) const {
+  /** Θ in the heading frame's sagittal plane (forward axis f, up y); `f` = ground x for a planar walker. */
+  double trunkLean(const State& s, const SimTK::Vec3& f, double* rate) const {
     const auto& trunk = matter_.getMobilizedBody(w_.trunk_body);
     const auto& base = matter_.getMobilizedBody(w_.trunk_base_body);
-    const SimTK::Vec3 D = trunk.findStationLocationInGround(s, w_.trunk_com_station) -
-                          base.findStationLocationInGround(s, w_.trunk_base_station);
+    const SimTK::Vec3 D = HeadingFrame::express(f, trunk.findStationLocationInGround(s, w_.trunk_com_station) -
+                                                       base.findStationLocationInGround(s, w_.trunk_base_station));
     if (rate) {
-      const SimTK::Vec3 Dd = trunk.findStationVelocityInGround(s, w_.trunk_com_station) -
-                             base.findStationVelocityInGround(s, w_.trunk_base_station);
+      const SimTK::Vec3 Dd = HeadingFrame::express(f, trunk.findStationVelocityInGround(s, w_.trunk_com_station) -
+                                                          base.findStationVelocityInGround(s, w_.trunk_base_station));
       *rate = (D[1] * Dd[0] - D[0] * Dd[1]) / (D[0] * D[0] + D[1] * D[1]);
     }
     return std::atan2(D[0], D[1]);
   }
-  double dTilde(const State& s, int leg) const { return dTilde(s, leg, com_.location(s)); }
-  double dTilde(const State& s, int leg, const SimTK::Vec3& com) const {
+  double trunkLean(const State& s, double* rate) const { return trunkLean(s, w_.heading.forward(matter_, s), rate); }
+  double dTilde(const State& s, int leg) const {
+    return dTilde(s, leg, com_.location(s), w_.heading.forward(matter_, s));
+  }
+  double dTilde(const State& s, int leg, const SimTK::Vec3& com, const SimTK::Vec3& f) const {
     const SimTK::Vec3 ankle =
         matter_.getMobilizedBody(w_.legs[leg].ankle_body).findStationLocationInGround(s, w_.legs[leg].ankle_station);
-    return (com[0] - ankle[0]) / w_.leg_length_m;
+    return HeadingFrame::express(f, com - ankle)[0] / w_.leg_length_m;
   }
   bool contact(const State& s, int leg) const {
     for (const ReflexContactStation& c : w_.legs[leg].contact_stations)
@@ -132,6 +136,7 @@ class ReflexController::Impl : public SimTK::Force::Custom::Implementation, publ
   void sense(const State& s, Signals& x) const {
     using M = ReflexRole;
     const SimTK::Vec3 com = com_.location(s);
+    const SimTK::Vec3 f = w_.heading.forward(matter_, s);
     for (int leg = 0; leg < 2; ++leg) {
       const ReflexLegWiring& L = w_.legs[leg];
       auto mtu = [&](M m) { return L.mtus[L.role_mtus[static_cast<int>(m)]]; };
@@ -147,7 +152,7 @@ class ReflexController::Impl : public SimTK::Force::Custom::Implementation, publ
       // Clinical flexion angles from GH2010 inner angles: θ = π − φ.
       h[kHipFlex] = SimTK::Pi - L.hip.angle(matter_, s);
       h[kHipFlexRate] = -L.hip.angularVelocity(matter_, s);
-      h[kDtilde] = dTilde(s, leg, com);
+      h[kDtilde] = dTilde(s, leg, com, f);
       double* k = &x[kKneeGroup][leg * kKneePerLeg];
       k[kVasF] = F(M::VAS);
       k[kKneeFlex] = SimTK::Pi - L.knee.angle(matter_, s);
@@ -158,8 +163,8 @@ class ReflexController::Impl : public SimTK::Force::Custom::Implementation, publ
       a[kTaL] = l(M::TA);
       x[kContactGroup][leg] = contact(s, leg) ? 1.0 : 0.0;
     }
-    x[kHipGroup][kTrunk] = trunkLean(s, &x[kHipGroup][kTrunkRate]);
-    x[kHipGroup][kComVelocity] = com_.velocity(s)[0];
+    x[kHipGroup][kTrunk] = trunkLean(s, f, &x[kHipGroup][kTrunkRate]);
+    x[kHipGroup][kComVelocity] = HeadingFrame::express(f, com_.velocity(s))[0];
   }
   /** Value of a slot of a group at time t − that group's delay. */
   double delayed(const ReflexControllerState& cs, int group, int slot, double t) const {

@@ -126,6 +126,7 @@ ReflexControllerWiring wireReflexController(const MusculoskeletalModel& model, c
   w.trunk_com_station = trunk.getBodyMassCenterStation(s0);
   w.trunk_base_body = model.getBody(g.theta_base_body).getMobilizedBodyIndex();
   w.trunk_base_station = SimTK::Vec3(g.theta_base_station_m[0], g.theta_base_station_m[1], g.theta_base_station_m[2]);
+  if (!g.heading_body.empty()) w.heading = HeadingFrame(model.getBody(g.heading_body).getMobilizedBodyIndex());
   w.leg_length_m = g.leg_length_m;
   w.ground_height_m = desc.contact ? desc.contact->ground_height_m : 0.0;
   return w;

@@ -9,7 +9,7 @@
  * - the eight roles of the laws (ReflexRole): on each leg, the MTU whose muscle-set name is the role's symbol;
  * - ground contact of a leg: the contact points on its `foot` body, each with its own radius;
  * - d̃ = (x_COM − x_ankle)/leg length: the ankle joint centre (the origin of the ankle mobilizer's frame on its body)
- *   and the `gait:` block's `leg_length_m`;
+ *   and the `gait:` block's `leg_length_m`; x is the heading frame's forward axis (`heading_body`, HeadingFrame.h);
  * - the trunk lean Θ: from the `gait:` block's `theta_base` station to the centre of mass of its `trunk_body`.
  *
  * The per-muscle maps of the parameters (`stance.p`, `swing.q`, `stance.s`) must name MTU types of the model's
@@ -22,6 +22,7 @@
 
 #include <Simbody.h>
 
+#include "bioloco/control/HeadingFrame.h"
 #include "bioloco/control/ReflexControllerParameters.h"
 #include "bioloco/control/ReflexRole.h"
 #include "bioloco/core/JointCoordinate.h"
@@ -73,6 +74,9 @@ struct ReflexControllerWiring {
   SimTK::Vec3 trunk_com_station{0}, trunk_base_station{0};
   /** Leg length for d̃ = (x_COM − x_ankle)/leg length (m). */
   double leg_length_m = 1.0;
+  /** The frame whose forward axis d̃, Θ and the COM velocity are measured along (the `gait:` block's
+   *  `heading_body`; ground x when absent). */
+  HeadingFrame heading;
   /** Ground height (m) for contact sensing. */
   double ground_height_m = 0.0;
 };

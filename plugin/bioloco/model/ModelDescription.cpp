@@ -155,7 +155,7 @@ ModelDescription parse(const YamlNode& root, const std::string& base_dir) {
   // Gait sensing.
   if (root.has("gait")) {
     const YamlNode g = root["gait"];
-    g.expectKeys({"trunk_body", "theta_base", "head_station_m", "leg_length_m"});
+    g.expectKeys({"trunk_body", "theta_base", "head_station_m", "leg_length_m"}, {"heading_body"});
     GaitDescription gait;
     gait.location = g.location();
     gait.trunk_body = g.getString("trunk_body");
@@ -166,6 +166,10 @@ ModelDescription parse(const YamlNode& root, const std::string& base_dir) {
     if (gait.theta_base_body != "ground" && !d.findBody(gait.theta_base_body))
       throw base["body"].error("unknown body '" + gait.theta_base_body + "'");
     gait.theta_base_station_m = vec3(base["station_m"]);
+    if (g.has("heading_body")) {
+      gait.heading_body = g.getString("heading_body");
+      if (!d.findBody(gait.heading_body)) throw g["heading_body"].error("unknown body '" + gait.heading_body + "'");
+    }
     gait.head_station_m = vec3(g["head_station_m"]);
     gait.leg_length_m = g.getDouble("leg_length_m", Range::positive());
     d.gait = gait;

@@ -107,6 +107,10 @@ struct GaitDescription {
   std::array<double, 3> head_station_m{0, 0, 0};
   /** Leg length (m) normalizing the COM–ankle distance, d̃ = d / leg length (§4). */
   double leg_length_m = 0;
+  /** Optional `heading_body` (e.g. the pelvis of a 3D model): the gait's sagittal plane turns with this body's
+   *  heading, the projection of its x axis on the ground plane (Wang et al. 2012 §4.4, after SIMBICON's
+   *  "character heading frame", Yin et al. 2007). "" (absent): ground x, as for a planar walker. */
+  std::string heading_body;
   /** "FILE:LINE:COLUMN" of the block. */
   std::string location;
 };
