@@ -5,6 +5,7 @@
 #include <map>
 #include <mutex>
 
+#include "bioloco/control/ArmSwing.h"
 #include "bioloco/control/BodyPush.h"
 #include "bioloco/control/ControllerSetup.h"
 #include "bioloco/control/JointPdServo.h"
@@ -39,6 +40,12 @@ struct Registry {
         return std::make_unique<BodyPush>(model, p);
       });
     };
+    parsers["arm_swing"] = [](const YamlNode& entry, const std::string&) {
+      const ArmSwingParameters p = parseArmSwingParameters(entry);
+      return ControllerComponentFactory([p](MusculoskeletalModel& model) -> std::unique_ptr<ControllerComponent> {
+        return std::make_unique<ArmSwing>(model, p);
+      });
+    };
     parsers["joint_pd"] = [](const YamlNode& entry, const std::string&) {
       const JointPdServoParameters p = parseJointPdServoParameters(entry);
       const std::string where = entry.location();
@@ -71,13 +78,43 @@ ControllerDescription reflexControllerDescription(const ReflexControllerParamete
   return d;
 }
 
-std::vector<ControllerComponentFactory> parseControllerComponents(const YamlNode& list, const std::string& baseDir) {
+namespace {
+
+std::vector<ControllerComponentFactory> parseComponents(const YamlNode& list, const std::string& baseDir,
+                                                        std::vector<std::string>& including);
+
+/** `{type: include, file: F}`: the components of composition file F (relative to `baseDir`), spliced in. */
+std::vector<ControllerComponentFactory> includeComponents(const YamlNode& entry, const std::string& baseDir,
+                                                          std::vector<std::string>& including) {
+  entry.expectKeys({"type", "file"});
+  fs::path file = entry.getString("file");
+  if (file.is_relative()) file = fs::path(baseDir) / file;
+  const std::string path = file.lexically_normal().string();
+  if (std::find(including.begin(), including.end(), path) != including.end())
+    throw entry["file"].error("'" + path + "' includes itself");
+  if (including.size() >= 8) throw entry["file"].error("includes nested deeper than 8 files");
+  const YamlNode root = YamlNode::loadFile(path);
+  root.expectFormat("bioloco-composition/1");
+  root.expectKeys({"format", "components"}, {"name", "source", "provenance"});
+  including.push_back(path);
+  std::vector<ControllerComponentFactory> out =
+      parseComponents(root["components"], file.parent_path().string(), including);
+  including.pop_back();
+  return out;
+}
+
+std::vector<ControllerComponentFactory> parseComponents(const YamlNode& list, const std::string& baseDir,
+                                                        std::vector<std::string>& including) {
   if (!list.isSequence()) throw list.error("expected a list of components");
   std::vector<ControllerComponentFactory> out;
   for (std::size_t i = 0; i < list.size(); ++i) {
     const YamlNode entry = list[i];
     if (!entry.isMap() || !entry.has("type")) throw entry.error("a component needs a 'type:'");
     const std::string type = entry["type"].asString();
+    if (type == "include") {
+      for (auto& f : includeComponents(entry, baseDir, including)) out.push_back(std::move(f));
+      continue;
+    }
     ControllerComponentParser parser;
     std::string known;
     {
@@ -87,10 +124,17 @@ std::vector<ControllerComponentFactory> parseControllerComponents(const YamlNode
       if (it != r.parsers.end()) parser = it->second;
       for (const auto& [t, p] : r.parsers) known += (known.empty() ? "" : ", ") + t;
     }
-    if (!parser) throw entry["type"].error("unknown component type '" + type + "'; known: " + known);
+    if (!parser) throw entry["type"].error("unknown component type '" + type + "'; known: include, " + known);
     out.push_back(parser(entry, baseDir));
   }
   return out;
+}
+
+}  // namespace
+
+std::vector<ControllerComponentFactory> parseControllerComponents(const YamlNode& list, const std::string& baseDir) {
+  std::vector<std::string> including;
+  return parseComponents(list, baseDir, including);
 }
 
 ControllerDescription loadControllerDescription(const std::string& path) {

@@ -17,6 +17,10 @@
  *           servos: [{coordinate: hip_r, kp_Nm_per_rad: 2000, kd_Nms_per_rad: 100, target_deg: 180}]
  *       initial_state: {pelvis_vx_mps: 0, joints_deg: {knee_r: 175}}
  *
+ * `{type: include, file: F}` splices in the components of composition file F (its `components:` only), so that
+ * e.g. the 3D humanoid's out-of-plane and upper-body servos are written once and shared by its controllers and
+ * scenarios.
+ *
  * New component types register a parser (registerControllerComponentType) and are then available in files.
  * Each MTU channel is driven by at most one component (an InputError otherwise); undriven channels get 0, which
  * the MTU clamps to its minimum excitation.
@@ -59,7 +63,7 @@ ControllerDescription reflexControllerDescription(const ReflexControllerParamete
 using ControllerComponentParser =
     std::function<ControllerComponentFactory(const YamlNode& entry, const std::string& base_dir)>;
 /** Makes `type` available in composition files (thread-safe; replaces an earlier parser of the same type). The
- *  built-in types are `reflex`, `joint_pd` and `push`. */
+ *  built-in types are `reflex`, `joint_pd`, `arm_swing` and `push` (and `include`, which cannot be replaced). */
 void registerControllerComponentType(const std::string& type, ControllerComponentParser parser);
 
 class ControllerComposition : public ExcitationSource {

@@ -7,6 +7,21 @@
 #include "bioloco/io/InputError.h"
 
 namespace bioloco {
+namespace {
+
+PdServoMeasure parseMeasure(const YamlNode& g) {
+  g.expectKeys({"body", "axis"}, {"sign", "frame"});
+  PdServoMeasure m;
+  m.body = g.getString("body");
+  const std::string axis = g.getChoice("axis", {"x", "y", "z"});
+  m.axis = axis[0] - 'x';
+  m.sign = g.getDouble("sign", 1.0, Range::closed(-1, 1));
+  if (m.sign != 1 && m.sign != -1) throw g["sign"].error("expected 1 or -1");
+  if (g.has("frame")) m.heading = g.getChoice("frame", {"ground", "heading"}) == "heading";
+  return m;
+}
+
+}  // namespace
 
 JointPdServoParameters parseJointPdServoParameters(const YamlNode& entry) {
   entry.expectKeys({"type", "servos"}, {"name"});
@@ -19,30 +34,36 @@ JointPdServoParameters parseJointPdServoParameters(const YamlNode& entry) {
     PdServoParameters sp;
     if (s.has("target_deg")) {  // rotational
       s.expectKeys({"coordinate", "kp_Nm_per_rad", "kd_Nms_per_rad", "target_deg"},
-                   {"max_torque_Nm", "global", "leg", "stance"});
+                   {"max_torque_Nm", "global", "leg", "stance", "swing_balance"});
       sp.kp = s.getDouble("kp_Nm_per_rad", Range::nonNegative());
       sp.kd = s.getDouble("kd_Nms_per_rad", Range::nonNegative());
       sp.target = s.getDouble("target_deg", Range::closed(-360, 360)) * kRadPerDeg;
       sp.target_is_angle = true;
       if (s.has("max_torque_Nm")) sp.max_torque = s.getDouble("max_torque_Nm", Range::positive());
-      if (s.has("global")) {
-        const YamlNode g = s["global"];
-        g.expectKeys({"body", "axis"}, {"sign"});
-        sp.global_body = g.getString("body");
-        const std::string axis = g.getChoice("axis", {"x", "y", "z"});
-        sp.global_axis = axis[0] - 'x';
-        sp.global_sign = g.getDouble("sign", 1.0, Range::closed(-1, 1));
-        if (sp.global_sign != 1 && sp.global_sign != -1) throw g["sign"].error("expected 1 or -1");
-      }
+      if (s.has("global")) sp.global = parseMeasure(s["global"]);
       if (s.has("stance") != s.has("leg"))
         throw s.error(s.has("leg") ? "a servo with 'leg:' needs its 'stance:' gains" : "'stance:' gains need a 'leg:'");
       if (s.has("leg")) {
         sp.leg = s.getString("leg");
         const YamlNode st = s["stance"];
-        st.expectKeys({"kp_Nm_per_rad", "kd_Nms_per_rad", "target_deg"});
+        st.expectKeys({"kp_Nm_per_rad", "kd_Nms_per_rad", "target_deg"}, {"global"});
         sp.stance_kp = st.getDouble("kp_Nm_per_rad", Range::nonNegative());
         sp.stance_kd = st.getDouble("kd_Nms_per_rad", Range::nonNegative());
         sp.stance_target = st.getDouble("target_deg", Range::closed(-360, 360)) * kRadPerDeg;
+        if (st.has("global")) {
+          sp.has_stance_global = true;
+          sp.stance_global = parseMeasure(st["global"]);
+        }
+      }
+      if (s.has("swing_balance")) {
+        const YamlNode b = s["swing_balance"];
+        b.expectKeys({"c_d_rad_per_m", "c_v_rad_s_per_m"});
+        if (!s.has("leg")) throw b.error("swing balance needs a 'leg:' (the swing leg) and its 'stance:' gains");
+        if (sp.global.body.empty() || sp.global.axis == 1)
+          throw b.error("swing balance needs a 'global:' roll (axis x) or pitch (axis z) measure");
+        sp.has_swing_balance = true;
+        sp.c_d_rad_per_m = b.getDouble("c_d_rad_per_m", Range::closed(-100, 100));
+        sp.c_v_rad_s_per_m = b.getDouble("c_v_rad_s_per_m", Range::closed(-100, 100));
       }
     } else {  // translational
       s.expectKeys({"coordinate", "kp_N_per_m", "kd_Ns_per_m", "target_m"}, {"max_force_N"});
@@ -65,8 +86,9 @@ class JointPdServo::Impl : public SimTK::Force::Custom::Implementation {
   Impl(const SimTK::SimbodyMatterSubsystem& matter, const JointPdServo& owner) : matter_(matter), owner_(owner) {}
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&, SimTK::Vector_<SimTK::Vec3>&,
                  SimTK::Vector& mobilityForces) const override {
+    const JointPdServo::Context c = owner_.context(s);
     for (std::size_t i = 0; i < owner_.coordinates_.size(); ++i)
-      owner_.coordinates_[i].applyTorque(matter_, s, owner_.torque(s, static_cast<int>(i)), mobilityForces);
+      owner_.coordinates_[i].applyTorque(matter_, s, owner_.torque(s, c, static_cast<int>(i)), mobilityForces);
   }
   SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
 
@@ -75,37 +97,65 @@ class JointPdServo::Impl : public SimTK::Force::Custom::Implementation {
   const JointPdServo& owner_;
 };
 
+JointPdServo::Measure JointPdServo::resolve(MusculoskeletalModel& model, const PdServoMeasure& m,
+                                            const std::string& where) const {
+  Measure r;
+  if (m.body.empty()) return r;
+  if (!model.getDescription().findBody(m.body))
+    throw InputError(where + "component '" + parameters_.name + "': global body '" + m.body + "' is not in model " +
+                     model.getDescription().file);
+  r.body = model.getBody(m.body).getMobilizedBodyIndex();
+  r.axis = m.axis;
+  r.sign = m.sign;
+  r.heading = m.heading;
+  return r;
+}
+
 JointPdServo::JointPdServo(MusculoskeletalModel& model, const JointPdServoParameters& parameters,
                            const std::string& source)
     : parameters_(parameters), matter_(&model.getMatter()) {
+  const ModelDescription& desc = model.getDescription();
+  if (desc.gait && !desc.gait->heading_body.empty())
+    heading_ = HeadingFrame(model.getBody(desc.gait->heading_body).getMobilizedBodyIndex());
   for (const PdServoParameters& s : parameters_.servos) {
-    if (!model.getDescription().findCoordinate(s.coordinate)) {
+    const std::string where = !s.where.empty() ? s.where + ": " : (source.empty() ? std::string() : source + ": ");
+    if (!desc.findCoordinate(s.coordinate)) {
       std::string known;
       for (const auto& c : model.getCoordinateNames()) known += (known.empty() ? "" : ", ") + c;
-      const std::string where = !s.where.empty() ? s.where : source;
-      throw InputError((where.empty() ? std::string() : where + ": ") + "component '" + parameters_.name +
-                       "': coordinate '" + s.coordinate + "' is not in model " + model.getDescription().file +
-                       "; known: " + known);
+      throw InputError(where + "component '" + parameters_.name + "': coordinate '" + s.coordinate +
+                       "' is not in model " + desc.file + "; known: " + known);
     }
     coordinates_.push_back(model.getCoordinate(s.coordinate));
-    const std::string where = !s.where.empty() ? s.where + ": " : (source.empty() ? std::string() : source + ": ");
-    if (s.global_body.empty()) {
-      globalBodies_.emplace_back();
-    } else if (!model.getDescription().findBody(s.global_body)) {
-      throw InputError(where + "component '" + parameters_.name + "': global body '" + s.global_body +
-                       "' is not in model " + model.getDescription().file);
-    } else {
-      globalBodies_.push_back(model.getBody(s.global_body).getMobilizedBodyIndex());
-    }
+    swingMeasures_.push_back(resolve(model, s.global, where));
+    stanceMeasures_.push_back(s.has_stance_global ? resolve(model, s.stance_global, where) : swingMeasures_.back());
     int leg = -1;
-    const auto& legs = model.getDescription().legs;
+    const auto& legs = desc.legs;
     for (std::size_t k = 0; k < legs.size(); ++k)
       if (!s.leg.empty() && legs[k].suffix == s.leg) leg = static_cast<int>(k);
     if (!s.leg.empty() && leg < 0)
       throw InputError(where + "component '" + parameters_.name + "': leg '" + s.leg + "' is not a leg suffix of model " +
-                       model.getDescription().file);
+                       desc.file);
     legs_.push_back(leg);
+    SimTK::MobilizedBodyIndex ankleBody;
+    SimTK::Vec3 ankleStation(0);
+    if (s.has_swing_balance) {
+      if (legs.size() != 2)
+        throw InputError(where + "component '" + parameters_.name + "': swing balance needs a model with two legs; " +
+                         desc.file + " has " + std::to_string(legs.size()));
+      const LegDescription& other = legs[1 - leg];
+      const auto a = other.joints.find("ankle");
+      if (a == other.joints.end())
+        throw InputError(where + "component '" + parameters_.name + "': swing balance needs leg '" + other.suffix +
+                         "' of " + desc.file + " to name its 'ankle' joint");
+      const JointCoordinate& ankle = model.getCoordinate(a->second);
+      ankleBody = ankle.mobilizedBodyIndex();
+      ankleStation = model.getMatter().getMobilizedBody(ankleBody).getDefaultOutboardFrame().p();  // joint centre
+      needsCom_ = true;
+    }
+    stanceAnkleBodies_.push_back(ankleBody);
+    stanceAnkleStations_.push_back(ankleStation);
   }
+  if (needsCom_) com_ = MassCenter(model.getMatter());
   AnonymousForceHandle(model.updForces(), new Impl(model.getMatter(), *this));
 }
 
@@ -138,36 +188,87 @@ std::vector<ComponentParameter> JointPdServo::parameterTable() const {
       out.push_back({k + "stance.kd_Nms_per_rad", s.stance_kd, "N·m·s/rad", 0});
       out.push_back({k + "stance.target_deg", s.stance_target / kRadPerDeg, "deg", -360.0, 360.0});
     }
+    if (s.has_swing_balance) {
+      out.push_back({k + "swing_balance.c_d_rad_per_m", s.c_d_rad_per_m, "rad/m", -100.0, 100.0});
+      out.push_back({k + "swing_balance.c_v_rad_s_per_m", s.c_v_rad_s_per_m, "rad·s/m", -100.0, 100.0});
+    }
   }
   return out;
 }
 
-double JointPdServo::torque(const SimTK::State& s, int i) const {
-  const PdServoParameters& p = parameters_.servos[i];
-  const bool stance = legs_[i] >= 0 && phases_ && legs_[i] < phases_->numLegs() && isStance(phases_->phase(s, legs_[i]));
-  const double kp = stance ? p.stance_kp : p.kp, kd = stance ? p.stance_kd : p.kd;
-  const double target = stance ? p.stance_target : p.target;
-  double tau;
-  if (globalBodies_[i].isValid()) {
-    const SimTK::MobilizedBody& b = matter_->getMobilizedBody(globalBodies_[i]);
-    const SimTK::Rotation& R = b.getBodyRotation(s);
-    const SimTK::Vec3 x = R.x(), y = R.y();
-    const double angle = p.global_axis == 0 ? std::atan2(y[2], y[1])     // roll: y about +x
-                         : p.global_axis == 2 ? std::atan2(-y[0], y[1])  // pitch: y about +z
-                                              : std::atan2(-x[2], x[0]); // heading: x about +y
-    const double rate = b.getBodyAngularVelocity(s)[p.global_axis];
-    tau = p.global_sign * (kp * (target - angle) - kd * rate);
-  } else {
-    const JointCoordinate& c = coordinates_[i];
-    tau = kp * (target - c.angle(*matter_, s)) - kd * c.angularVelocity(*matter_, s);
+JointPdServo::Context JointPdServo::context(const SimTK::State& s) const {
+  Context c;
+  c.forward = heading_.forward(*matter_, s);
+  c.R_GH = heading_.rotation(*matter_, s);
+  if (needsCom_) {
+    c.com = com_.location(s);
+    c.com_velocity = com_.velocity(s);
   }
+  return c;
+}
+
+bool JointPdServo::inStance(const SimTK::State& s, int i) const {
+  return legs_[i] >= 0 && phases_ && legs_[i] < phases_->numLegs() && isStance(phases_->phase(s, legs_[i]));
+}
+
+double JointPdServo::measured(const SimTK::State& s, const Context& c, int i, bool stance, double* rate) const {
+  const Measure& m = stance ? stanceMeasures_[i] : swingMeasures_[i];
+  if (!m.body.isValid()) {
+    const JointCoordinate& q = coordinates_[i];
+    if (rate) *rate = q.angularVelocity(*matter_, s);
+    return q.angle(*matter_, s);
+  }
+  const SimTK::MobilizedBody& b = matter_->getMobilizedBody(m.body);
+  const bool inHeading = m.heading && m.axis != 1;  // heading itself is measured in ground
+  const SimTK::Rotation R = inHeading ? SimTK::Rotation(~c.R_GH * b.getBodyRotation(s)) : b.getBodyRotation(s);
+  const SimTK::Vec3 x = R.x(), y = R.y();
+  if (rate) {
+    const SimTK::Vec3 w = inHeading ? SimTK::Vec3(~c.R_GH * b.getBodyAngularVelocity(s)) : b.getBodyAngularVelocity(s);
+    *rate = w[m.axis];
+  }
+  return m.axis == 0 ? std::atan2(y[2], y[1])     // roll: y about +x
+         : m.axis == 2 ? std::atan2(-y[0], y[1])  // pitch: y about +z
+                       : std::atan2(-x[2], x[0]); // heading: x about +y
+}
+
+double JointPdServo::target(const SimTK::State& s, const Context& c, int i, bool stance) const {
+  const PdServoParameters& p = parameters_.servos[i];
+  if (stance) return p.stance_target;
+  if (!p.has_swing_balance) return p.target;
+  // SIMBICON (Yin et al. 2007): d and v of the COM from the stance ankle, along the heading frame's forward axis
+  // (pitch servos) or lateral axis (roll servos); the roll sign makes positive gains place the foot outward.
+  const SimTK::Vec3 ankle =
+      matter_->getMobilizedBody(stanceAnkleBodies_[i]).findStationLocationInGround(s, stanceAnkleStations_[i]);
+  const SimTK::Vec3 d = HeadingFrame::express(c.forward, c.com - ankle);
+  const SimTK::Vec3 v = HeadingFrame::express(c.forward, c.com_velocity);
+  const int axis = swingMeasures_[i].axis;
+  const double feedback = axis == 2 ? p.c_d_rad_per_m * d[0] + p.c_v_rad_s_per_m * v[0]
+                                    : -(p.c_d_rad_per_m * d[2] + p.c_v_rad_s_per_m * v[2]);
+  return p.target + feedback;
+}
+
+double JointPdServo::torque(const SimTK::State& s, const Context& c, int i) const {
+  const PdServoParameters& p = parameters_.servos[i];
+  const bool stance = inStance(s, i);
+  const double kp = stance ? p.stance_kp : p.kp, kd = stance ? p.stance_kd : p.kd;
+  double rate = 0;
+  const double angle = measured(s, c, i, stance, &rate);
+  const double sign = (stance ? stanceMeasures_[i] : swingMeasures_[i]).sign;
+  const double tau = sign * (kp * (target(s, c, i, stance) - angle) - kd * rate);
   return std::max(-p.max_torque, std::min(p.max_torque, tau));
+}
+
+double JointPdServo::torque(const SimTK::State& s, int i) const { return torque(s, context(s), i); }
+double JointPdServo::target(const SimTK::State& s, int i) const { return target(s, context(s), i, inStance(s, i)); }
+double JointPdServo::measured(const SimTK::State& s, int i, double* rate) const {
+  return measured(s, context(s), i, inStance(s, i), rate);
 }
 
 double JointPdServo::jointTorqueSquared(const SimTK::State& s) const {
   double sum = 0;
+  const Context c = context(s);
   for (std::size_t i = 0; i < coordinates_.size(); ++i) {
-    const double tau = torque(s, static_cast<int>(i));
+    const double tau = torque(s, c, static_cast<int>(i));
     sum += tau * tau;
   }
   return sum;
