@@ -350,6 +350,12 @@ TEST(Humanoid3d, PdServosHoldItStandingForFiveSeconds) {
   EXPECT_NEAR(ts.at(last, ts.column("grf_total_y_N")), 70 * 9.81, 0.02 * 70 * 9.81);
   EXPECT_NEAR(ts.at(last, ts.column("grf_total_z_N")), 0.0, 1e-3);
   EXPECT_GT(s.servo_torque_squared_mean, 0.0);
+  // The paper's J_L counts the sagittal hip, knee and ankle limits only; the forearms rest on their elbow stops.
+  EXPECT_GE(s.sagittal_limit_torque_squared_mean, 0.0);
+  EXPECT_LT(s.sagittal_limit_torque_squared_mean, s.limit_torque_squared_mean);
+  // The pelvis heading stays at 0 and the COM does not drift sideways (the 3D task terms' inputs).
+  EXPECT_LT(s.heading_squared_mean_rad2, 1e-10);
+  EXPECT_LT(s.lateral_drift_max_m, 1e-4);
 }
 
 // ---------------------------------------------------------------------------------------------------------

@@ -15,7 +15,8 @@ SimulationSummary walked() {
   s.mean_speed_mps = 1.35;
   s.metabolic_energy_J = 2000;
   s.basal_energy_J = 1208;
-  s.limit_torque_squared_mean = 40;
+  s.limit_torque_squared_mean = 55;           // every soft limit
+  s.sagittal_limit_torque_squared_mean = 40;  // the paper's J_L: the legs' sagittal hip, knee and ankle
   s.trunk_lean_mean_rad = 0.10;
   s.trunk_lean_squared_mean_rad2 = 0.0125;  // SD 0.05 rad around 0.10
   s.head_acceleration_squared_mean = 9.0;
@@ -39,6 +40,27 @@ TEST(GaitObjective, PaperTermsByHand) {
   EXPECT_NEAR(t.upright, 2 * 0.005 * 10, 1e-12);
   EXPECT_NEAR(t.head, 0.1 * 9.0 * 10, 1e-12);
   EXPECT_NEAR(t.cost, t.speed + t.effort + t.upright + t.head, 1e-12);
+}
+
+TEST(GaitObjective, TheThreeDTermsAreZeroWithinTheirTolerances) {
+  GaitObjectiveWeights w;
+  w.w_heading = 100;
+  w.heading_tolerance_rad = 0.1;
+  w.w_lateral = 50;
+  w.lateral_tolerance_m = 0.25;
+  const GaitObjective obj(w, 70, 10);
+  SimulationSummary s = walked();
+  s.heading_squared_mean_rad2 = 0.005;  // RMS 0.07 rad: within 0.1
+  s.lateral_drift_max_m = 0.2;
+  GaitObjectiveTerms t = obj.evaluate(s);
+  EXPECT_EQ(t.heading, 0.0);
+  EXPECT_EQ(t.lateral, 0.0);
+  s.heading_squared_mean_rad2 = 0.04;   // RMS 0.2 rad
+  s.lateral_drift_max_m = 0.75;
+  t = obj.evaluate(s);
+  EXPECT_NEAR(t.heading, 100 * (0.04 - 0.01) * 10, 1e-12);  // w (mean ψ² − ψ_tol²) T
+  EXPECT_NEAR(t.lateral, 50 * 0.5 * 0.5, 1e-12);            // w (Δz − z_tol)²
+  EXPECT_NEAR(t.cost, t.speed + t.effort + t.heading + t.lateral, 1e-12);
 }
 
 TEST(GaitObjective, ServoTorquesEnterTheEffortAsThePapersJR) {

@@ -39,6 +39,9 @@ TEST(GaitSimulation, ShippedWalkerStartsWalkingWithFiniteEnergetics) {
   EXPECT_GT(s.head_acceleration_squared_mean, 0.0);
   EXPECT_GT(s.muscle_torque_squared_mean, 100.0);
   EXPECT_GT(s.activation_squared_mean, 16 * 0.01 * 0.01);
+  // The planar walker's soft limits are all on the sagittal hip, knee and ankle: J_L is their sum, bit for bit.
+  EXPECT_EQ(s.sagittal_limit_torque_squared_mean, s.limit_torque_squared_mean);
+  EXPECT_EQ(s.heading_squared_mean_rad2, 0.0);  // no heading body
   // The time series carries the phases and the ground reaction forces: the stance foot bears weight.
   double maxGrf = 0;
   for (std::size_t i = 0; i < ts.rows(); ++i)

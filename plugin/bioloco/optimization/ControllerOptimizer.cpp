@@ -121,7 +121,8 @@ OptimizationScenario parse(const YamlNode& root, const std::string& base_dir) {
 
   const YamlNode ob = root["objective"];
   ob.expectKeys({"target_speed_mps"}, {"w_speed", "w_fall", "w_effort", "w_M", "w_L", "w_R", "w_cot", "failure_cost",
-                                       "w_upright", "upright_target_deg", "w_head", "effort_model"});
+                                       "w_upright", "upright_target_deg", "w_head", "effort_model", "w_heading",
+                                       "heading_tolerance_deg", "w_lateral", "lateral_tolerance_m"});
   GaitObjectiveWeights& w = s.objective;
   w.target_speed_mps = ob.getDouble("target_speed_mps", Range::closed(-10, 10));
   w.w_speed = ob.getDouble("w_speed", w.w_speed, Range::nonNegative());
@@ -138,6 +139,10 @@ OptimizationScenario parse(const YamlNode& root, const std::string& base_dir) {
   w.w_upright = ob.getDouble("w_upright", w.w_upright, Range::nonNegative());
   w.upright_target_rad = ob.getDouble("upright_target_deg", 0.0, Range::closed(-45, 45)) * kRadPerDeg;
   w.w_head = ob.getDouble("w_head", w.w_head, Range::nonNegative());
+  w.w_heading = ob.getDouble("w_heading", w.w_heading, Range::nonNegative());
+  w.heading_tolerance_rad = ob.getDouble("heading_tolerance_deg", 5.0, Range::closed(0, 90)) * kRadPerDeg;
+  w.w_lateral = ob.getDouble("w_lateral", w.w_lateral, Range::nonNegative());
+  w.lateral_tolerance_m = ob.getDouble("lateral_tolerance_m", w.lateral_tolerance_m, Range::closed(0, 100));
   if (ob.has("effort_model")) {
     const std::string m = ob.getChoice("effort_model", {"metabolic", "torque", "activation"});
     w.effort_model = m == "torque"       ? GaitObjectiveWeights::EffortModel::SquaredTorque
@@ -339,6 +344,9 @@ std::string ControllerOptimizer::fingerprint() const {
     << g17(w.w_effort) << "/" << g17(w.w_M) << "/" << g17(w.w_L) << "/" << g17(w.w_R) << "/" << g17(w.w_cot) << "/"
     << g17(w.w_upright) << "/" << g17(w.upright_target_rad) << "/" << g17(w.w_head) << "/"
     << static_cast<int>(w.effort_model) << "/" << g17(w.failure_cost);
+  if (w.w_heading != 0 || w.w_lateral != 0)  // the 3D terms (absent from older fingerprints)
+    f << "/heading=" << g17(w.w_heading) << "/" << g17(w.heading_tolerance_rad) << "/lateral=" << g17(w.w_lateral)
+      << "/" << g17(w.lateral_tolerance_m);
   f << ";simulation=" << simulationFingerprint(scenario_.simulation);
   f << ";robust_to=";
   for (const auto& o : scenario_.robust_to) f << simulationFingerprint(o) << ",";
@@ -408,7 +416,8 @@ std::string writeCheckpoint(const Checkpoint& c) {
   o << "best_terms " << g17(t.speed) << " " << g17(t.fall) << " " << g17(t.effort) << " " << g17(t.cot) << " "
     << g17(t.cost) << " " << (t.failed ? 1 : 0) << " " << g17(t.mean_speed_mps) << " " << g17(t.simulated_time_s)
     << " " << g17(t.J_M_W) << " " << g17(t.J_L_N2m2) << " " << g17(t.cost_of_transport) << " "
-    << (t.status.empty() ? "-" : t.status) << " " << g17(t.upright) << " " << g17(t.head) << "\n";
+    << (t.status.empty() ? "-" : t.status) << " " << g17(t.upright) << " " << g17(t.head) << " " << g17(t.heading)
+    << " " << g17(t.lateral) << "\n";
   o << "history " << c.history.size() << "\n";
   for (const auto& h : c.history)
     o << h.generation << " " << h.evaluations << " " << g17(h.best_cost) << " " << g17(h.generation_best) << " "
@@ -479,8 +488,9 @@ Checkpoint readCheckpoint(const std::string& path) {
     ls >> t.status;
     if (t.status == "-") t.status.clear();
     // Upright and head terms were added later: optional, so older checkpoints still resume.
-    double upright = 0, head = 0;
+    double upright = 0, head = 0, heading = 0, lateral = 0;
     if (ls >> upright >> head) t.upright = upright, t.head = head;
+    if (ls >> heading >> lateral) t.heading = heading, t.lateral = lateral;  // the 3D terms, later still
   }
   std::size_t nh = 0;
   expect("history") >> nh;
@@ -613,7 +623,8 @@ OptimizationResult ControllerOptimizer::run() {
         {"terms", "",
          {leaf("speed", formatDoubleExact(t.speed)), leaf("fall", formatDoubleExact(t.fall)),
           leaf("effort", formatDoubleExact(t.effort)), leaf("cot", formatDoubleExact(t.cot)),
-          leaf("upright", formatDoubleExact(t.upright)), leaf("head", formatDoubleExact(t.head))}},
+          leaf("upright", formatDoubleExact(t.upright)), leaf("head", formatDoubleExact(t.head)),
+          leaf("heading", formatDoubleExact(t.heading)), leaf("lateral", formatDoubleExact(t.lateral))}},
         leaf("status", t.failed ? "failed" : t.status),
         leaf("mean_speed_mps", formatDoubleExact(t.mean_speed_mps)),
         leaf("simulated_time_s", formatDoubleExact(t.simulated_time_s)),

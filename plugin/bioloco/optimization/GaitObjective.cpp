@@ -32,7 +32,7 @@ GaitObjectiveTerms GaitObjective::evaluate(const SimulationSummary& s) const {
     case GaitObjectiveWeights::EffortModel::SquaredTorque: t.J_M_W = s.muscle_torque_squared_mean; break;
     case GaitObjectiveWeights::EffortModel::SquaredActivation: t.J_M_W = s.activation_squared_mean; break;
   }
-  t.J_L_N2m2 = s.limit_torque_squared_mean;
+  t.J_L_N2m2 = s.sagittal_limit_torque_squared_mean;  // the paper's J_L: sagittal hip, knee, ankle limits
   t.J_R_N2m2 = s.servo_torque_squared_mean;
   t.cost_of_transport = s.cost_of_transport_J_per_kg_m;
   const double dv = s.mean_speed_mps - weights_.target_speed_mps;
@@ -45,7 +45,12 @@ GaitObjectiveTerms GaitObjective::evaluate(const SimulationSummary& s) const {
   const double leanError2 = s.trunk_lean_squared_mean_rad2 - 2 * th * s.trunk_lean_mean_rad + th * th;
   t.upright = weights_.w_upright != 0 ? weights_.w_upright * std::max(0.0, leanError2) * T : 0.0;
   t.head = weights_.w_head != 0 ? weights_.w_head * s.head_acceleration_squared_mean * T : 0.0;
-  t.cost = t.speed + t.fall + t.effort + t.cot + t.upright + t.head;
+  const double psiTol2 = weights_.heading_tolerance_rad * weights_.heading_tolerance_rad;
+  t.heading = weights_.w_heading != 0 ? weights_.w_heading * std::max(0.0, s.heading_squared_mean_rad2 - psiTol2) * T
+                                      : 0.0;
+  const double drift = std::max(0.0, s.lateral_drift_max_m - weights_.lateral_tolerance_m);
+  t.lateral = weights_.w_lateral != 0 ? weights_.w_lateral * drift * drift : 0.0;
+  t.cost = t.speed + t.fall + t.effort + t.cot + t.upright + t.head + t.heading + t.lateral;
   if (!std::isfinite(t.cost)) {
     GaitObjectiveTerms f = failure(s.status, "non-finite objective term");
     f.mean_speed_mps = t.mean_speed_mps;

@@ -29,6 +29,13 @@
  *                                                   upright_target_deg, default 0); w_upright per rad² per s.
  *   J_head   = w_head · mean(|a_head|²) · T_sim      head stability (Wang et al. 2010): the head point's
  *                                                   acceleration (m/s²) sampled every 10 ms; per m²/s⁴ per s.
+ *   J_heading = w_heading · max(0, mean(ψ²) − ψ_tol²) · T_sim
+ *                                                   3D only: ψ the heading of the model's `gait: heading_body`
+ *                                                   (rad, 0 = along +x) sampled every 10 ms, ψ_tol the scenario's
+ *                                                   heading_tolerance_deg (default 5°): 0 while the RMS heading is
+ *                                                   within it; per rad² per s.
+ *   J_lateral = w_lateral · max(0, Δz_max − z_tol)²   3D only: the largest lateral COM excursion from the start
+ *                                                   (m), z_tol = lateral_tolerance_m (default 0.25 m); per m².
  *
  * Effort models (`effort_model`, §6.2 of the paper): `metabolic` (default, J_M as above), `torque` (J_M replaced
  * by the mean of Σ τ² over the sagittal hip, knee and ankle muscle torques, N²·m²; the paper uses w_M = 5) and
@@ -58,6 +65,10 @@ struct GaitObjectiveWeights {
   double w_upright = 0;             ///< per rad² per simulated s (upper-body orientation)
   double upright_target_rad = 0;    ///< Θ* (rad, forward lean +)
   double w_head = 0;                ///< per (m/s²)² per simulated s (head stability)
+  double w_heading = 0;             ///< per rad² per simulated s (3D: heading of the gait's heading body)
+  double heading_tolerance_rad = 5 * 3.14159265358979323846 / 180;  ///< ψ_tol (rad)
+  double w_lateral = 0;             ///< per m² (3D: lateral COM drift beyond lateral_tolerance_m)
+  double lateral_tolerance_m = 0.25;
   /** What J_M measures: metabolic energy rate (paper default), squared sagittal torques, squared activations. */
   enum class EffortModel { Metabolic, SquaredTorque, SquaredActivation } effort_model = EffortModel::Metabolic;
   double failure_cost = 1e9;        ///< cost of a failed evaluation (finite)
@@ -65,7 +76,7 @@ struct GaitObjectiveWeights {
 
 /** The terms of one evaluation (cost units), their sum, and what went wrong if anything. */
 struct GaitObjectiveTerms {
-  double speed = 0, fall = 0, effort = 0, cot = 0, upright = 0, head = 0;
+  double speed = 0, fall = 0, effort = 0, cot = 0, upright = 0, head = 0, heading = 0, lateral = 0;
   double cost = 0;                  ///< sum, or failure_cost
   bool failed = false;
   std::string status;               ///< the summary's status (ok | fell | unstable) or "exception"

@@ -29,13 +29,33 @@ bool finite(const State& s) {
  *  realizations: callgrind, docs/benchmarks.md). */
 struct EndQuantities {
   double time_s = 0, com_forward_m = 0, metabolic_energy_J = 0, limit_torque_squared_integral = 0;
+  double sagittal_limit_torque_squared_integral = 0;
 };
-EndQuantities endQuantities(const MusculoskeletalModel& model, const State& st) {
+/** Which soft limits act on a leg's sagittal hip, knee or ankle (the paper's J_L, §5.1), in model order. */
+std::vector<char> sagittalLimits(const MusculoskeletalModel& model) {
+  std::vector<char> mask;
+  for (const auto& l : model.getSoftLimits()) {
+    bool sagittal = false;
+    for (const LegDescription& leg : model.getDescription().legs)
+      for (const char* j : {"hip", "knee", "ankle"}) {
+        const auto it = leg.joints.find(j);
+        sagittal = sagittal || (it != leg.joints.end() && it->second == l.getCoordinate().name());
+      }
+    mask.push_back(sagittal);
+  }
+  return mask;
+}
+EndQuantities endQuantities(const MusculoskeletalModel& model, const State& st, const std::vector<char>& sagittal) {
   EndQuantities e;
   e.time_s = st.getTime();
   e.com_forward_m = ~model.getCenterOfMass(st) * model.getForwardAxis();
   for (const auto& m : model.getMuscles()) e.metabolic_energy_J += m.getMetabolicEnergy(st);
-  for (const auto& l : model.getSoftLimits()) e.limit_torque_squared_integral += l.getIntegratedSquaredTorque(st);
+  const auto& limits = model.getSoftLimits();
+  for (std::size_t i = 0; i < limits.size(); ++i) {
+    const double integral = limits[i].getIntegratedSquaredTorque(st);
+    e.limit_torque_squared_integral += integral;
+    if (sagittal[i]) e.sagittal_limit_torque_squared_integral += integral;
+  }
   return e;
 }
 
@@ -171,7 +191,8 @@ SimulationSummary GaitSimulation::run(const SimulationOptions& o, CsvTable* ts) 
   StepCounter steps(controllers_->gaitPhases(), s0);
   GaitStatistics statistics(*model_, *controllers_, s0);
   // The summary of an unstable run describes its last finite state.
-  EndQuantities lastGood = endQuantities(*model_, integ->getState());
+  const std::vector<char> sagittal = sagittalLimits(*model_);
+  EndQuantities lastGood = endQuantities(*model_, integ->getState(), sagittal);
   const std::string fixedStepHint = isFixedStep(o.integrator) ? " (a fixed step too large for a stiff model? try an error-controlled "
                                                 "integrator, e.g. see2; docs/benchmarks.md)"
                                               : "";
@@ -193,7 +214,7 @@ SimulationSummary GaitSimulation::run(const SimulationOptions& o, CsvTable* ts) 
     }
     sys.realize(s, SimTK::Stage::Velocity);
     steps.update(s);
-    lastGood = endQuantities(*model_, s);
+    lastGood = endQuantities(*model_, s, sagittal);
     statistics.sample(s);
     if (ts) ts->addRow(recorder.sample(s));
     if (falls.hasFallen(s) && !sum.fell) {
@@ -206,7 +227,7 @@ SimulationSummary GaitSimulation::run(const SimulationOptions& o, CsvTable* ts) 
   }
   if (sum.status != "unstable") {
     sys.realize(integ->getState(), SimTK::Stage::Velocity);
-    lastGood = endQuantities(*model_, integ->getState());
+    lastGood = endQuantities(*model_, integ->getState(), sagittal);
   }
   sum.simulated_time_s = lastGood.time_s;
   sum.distance_m = lastGood.com_forward_m - x0;
@@ -218,6 +239,7 @@ SimulationSummary GaitSimulation::run(const SimulationOptions& o, CsvTable* ts) 
   if (sum.simulated_time_s > 0) {
     sum.mean_metabolic_rate_W = (sum.metabolic_energy_J + sum.basal_energy_J) / sum.simulated_time_s;
     sum.limit_torque_squared_mean = lastGood.limit_torque_squared_integral / sum.simulated_time_s;
+    sum.sagittal_limit_torque_squared_mean = lastGood.sagittal_limit_torque_squared_integral / sum.simulated_time_s;
   }
   statistics.writeTo(&sum);
   sum.cost_of_transport_J_per_kg_m =

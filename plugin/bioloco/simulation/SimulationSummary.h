@@ -18,7 +18,10 @@ struct SimulationSummary {
   double basal_energy_J = 0;        ///< Ḃ·T
   double cost_of_transport_J_per_kg_m = 0;  ///< (E_muscles + E_basal)/(M·distance)
   double mean_metabolic_rate_W = 0; ///< J_M = Ḃ + E_muscles/T (paper §5.1)
-  double limit_torque_squared_mean = 0;     ///< J_L = (1/T)∫Σ τ_limit² dt (N²·m²)
+  double limit_torque_squared_mean = 0;     ///< (1/T)∫Σ τ_limit² dt over every soft limit (N²·m²)
+  /** The paper's J_L (§5.1): the same over the limits on the legs' sagittal hip, knee and ankle only (N²·m²);
+   *  equal to limit_torque_squared_mean in the planar walker, which has no others. */
+  double sagittal_limit_torque_squared_mean = 0;
   // Means over the samples taken every record/check interval (for the optimizer's task and effort terms):
   double trunk_lean_mean_rad = 0;           ///< mean Θ (forward lean +)
   double trunk_lean_squared_mean_rad2 = 0;  ///< mean Θ²
@@ -29,6 +32,11 @@ struct SimulationSummary {
   double activation_squared_mean = 0;       ///< mean Σ_MTUs a²
   /** mean Σ τ² of the controllers' joint-servo torques (N²·m²): the paper's J_R over the DOFs its servos drive. */
   double servo_torque_squared_mean = 0;
+  /** Mean squared heading of the model's `gait: heading_body` (rad², 0 = walking along +x; its x axis projected on
+   *  the ground plane), and the largest lateral (z) excursion of the COM from its start (m); 0 without a heading
+   *  body (a planar walker). For the 3D task terms (Wang et al. 2012 §5: heading and lateral drift). */
+  double heading_squared_mean_rad2 = 0;
+  double lateral_drift_max_m = 0;
   double wall_time_s = 0;
   double real_time_factor = 0;      ///< simulated / wall
   long long integrator_steps = 0, realizations = 0;
