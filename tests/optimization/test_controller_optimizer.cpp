@@ -13,6 +13,7 @@
 #include <stdexcept>
 #include <unistd.h>
 
+#include "bioloco/control/ArmSwing.h"
 #include "bioloco/control/ReflexControllerParameterSpace.h"
 #include "bioloco/io/InputError.h"
 
@@ -418,12 +419,12 @@ TEST(ControllerOptimizer, ScenarioComponentsActOnEverySample) {
       pushScenario("components:\n  - {type: push, body: hat, force_N: 600, duration_s: 0.4, "
                    "pushes: [{start_s: 0.5, direction_deg: 180}]}\n"),
       "p.yaml", base);
-  ASSERT_EQ(pushed.components.size(), 1u);
+  ASSERT_EQ(pushed.components.size(), 1);
   const ModelDescription model = loadModelDescription(plain.model_path);
   const GaitObjective objective(plain.objective, model.totalMass(), plain.simulation.duration_s);
   const GaitObjectiveTerms a = evaluateController(model, plain.initial_controller, plain.simulation, objective);
   const GaitObjectiveTerms b =
-      evaluateController(model, pushed.initial_controller, pushed.simulation, objective, pushed.components);
+      evaluateController(model, pushed.initial_controller, pushed.simulation, objective, pushed.components.factories());
   EXPECT_EQ(a.status, "ok") << a.message;
   EXPECT_EQ(b.status, "fell") << b.message;
   EXPECT_GT(b.fall, 0.0);
@@ -472,6 +473,55 @@ TEST(ControllerOptimizer, FixedValuesAreSetInTheInitialControllerAndChecked) {
     EXPECT_NE(m.find("delays_s.hip"), std::string::npos) << m;  // did you mean
   }
   EXPECT_THROW(parseOptimizationScenario(pushScenario("fixed: {delays_s.hip: 5}\n"), "f.yaml", base), InputError);
+}
+
+}  // namespace
+}  // namespace bioloco
+
+namespace bioloco {
+namespace {
+
+// The paper also optimizes the §4.4 PD parameters: scenario names `components.<component>.<path>`, `also:` for a
+// symmetric pair, and best_composition.yaml with the values of the best sample.
+TEST(ControllerOptimizer, ComponentParametersAreFreeAndTheBestCompositionCarriesThem) {
+  const std::string text =
+      "format: bioloco-scenario/1\nmodel: ../humanoid3d.yaml\ncontroller: ../controllers/walk_1.25_default.yaml\n"
+      "components:\n  - {type: include, file: ../controllers/humanoid3d_walk_posture.yaml}\n"
+      "simulation: {duration_s: 0.15}\nobjective: {target_speed_mps: 1.25, failure_cost: 1.0e+6}\n"
+      "cmaes: {population_size: 4, max_generations: 2, sigma: 1}\nfree:\n"
+      "  - {name: components.arms.alpha_arm, step: 0.1, lower: -1, upper: 1}\n"
+      "  - name: components.out_of_plane.servos.hip_adduction_r.swing_balance.c_d_rad_per_m\n"
+      "    also: [components.out_of_plane.servos.hip_adduction_l.swing_balance.c_d_rad_per_m]\n"
+      "    step: 0.2\n    lower: -3\n    upper: 3\n"
+      "  - {name: stance.G_SOL, step: 0.1}\n";
+  const OptimizationScenario s = parseOptimizationScenario(text, "h3.yaml", src("models/scenarios"));
+  ASSERT_EQ(s.free.size(), 3u);
+  EXPECT_EQ(s.free[0].initial, -0.25);
+  EXPECT_EQ(s.free[1].initial, 0.5);
+  Eigen::VectorXd p(3);
+  p << -0.6, 1.5, 1.0;
+  const ControllerComponentList l = componentsAt(s, p);
+  EXPECT_EQ(l.get("arms", "alpha_arm"), -0.6);
+  EXPECT_EQ(l.get("out_of_plane", "servos.hip_adduction_r.swing_balance.c_d_rad_per_m"), 1.5);
+  EXPECT_EQ(l.get("out_of_plane", "servos.hip_adduction_l.swing_balance.c_d_rad_per_m"), 1.5);  // also:
+  EXPECT_EQ(ReflexControllerParameterSpace::get(controllerAt(s, p), "stance.G_SOL"), 1.0);
+  const std::string dir = tmpDir("component_free");
+  const auto r = ControllerOptimizer(s, quietOptions(dir, 2)).run();
+  const ControllerDescription best = loadControllerDescription(dir + "/best_composition.yaml");
+  ASSERT_EQ(best.components.size(), 3u);  // the reflex file and the two posture components
+  const GaitSimulation sim(loadModelDescription(s.model_path), best);
+  const auto& arms = dynamic_cast<const ArmSwing&>(sim.controllers().component(2));
+  EXPECT_EQ(arms.parameters().alpha_arm, r.best_parameters(0));
+  EXPECT_EQ(best.initial_state.pelvis_vx_mps, s.initial_controller.initial_state.pelvis_vx_mps);
+  // Bounds are required for component parameters, and unknown names are reported.
+  EXPECT_THROW(parseOptimizationScenario(
+                   text.substr(0, text.find("free:")) + "free:\n  - {name: components.arms.alpha_arm, step: 0.1}\n",
+                   "nobounds.yaml", src("models/scenarios")),
+               InputError);
+  EXPECT_THROW(parseOptimizationScenario(text.substr(0, text.find("free:")) +
+                                             "free:\n  - {name: components.arm.alpha_arm, step: 0.1, lower: -1, upper: 1}\n",
+                                         "badname.yaml", src("models/scenarios")),
+               InputError);
 }
 
 }  // namespace

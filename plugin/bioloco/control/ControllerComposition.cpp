@@ -80,12 +80,12 @@ ControllerDescription reflexControllerDescription(const ReflexControllerParamete
 
 namespace {
 
-std::vector<ControllerComponentFactory> parseComponents(const YamlNode& list, const std::string& baseDir,
-                                                        std::vector<std::string>& including);
+void visitEntries(const YamlNode& list, const std::string& baseDir, const ControllerComponentEntryVisitor& visit,
+                  std::vector<std::string>& including);
 
-/** `{type: include, file: F}`: the components of composition file F (relative to `baseDir`), spliced in. */
-std::vector<ControllerComponentFactory> includeComponents(const YamlNode& entry, const std::string& baseDir,
-                                                          std::vector<std::string>& including) {
+/** `{type: include, file: F}`: the entries of composition file F (relative to `baseDir`), in its place. */
+void visitInclude(const YamlNode& entry, const std::string& baseDir, const ControllerComponentEntryVisitor& visit,
+                  std::vector<std::string>& including) {
   entry.expectKeys({"type", "file"});
   fs::path file = entry.getString("file");
   if (file.is_relative()) file = fs::path(baseDir) / file;
@@ -97,44 +97,51 @@ std::vector<ControllerComponentFactory> includeComponents(const YamlNode& entry,
   root.expectFormat("bioloco-composition/1");
   root.expectKeys({"format", "components"}, {"name", "source", "provenance"});
   including.push_back(path);
-  std::vector<ControllerComponentFactory> out =
-      parseComponents(root["components"], file.parent_path().string(), including);
+  visitEntries(root["components"], file.parent_path().string(), visit, including);
   including.pop_back();
-  return out;
 }
 
-std::vector<ControllerComponentFactory> parseComponents(const YamlNode& list, const std::string& baseDir,
-                                                        std::vector<std::string>& including) {
+void visitEntries(const YamlNode& list, const std::string& baseDir, const ControllerComponentEntryVisitor& visit,
+                  std::vector<std::string>& including) {
   if (!list.isSequence()) throw list.error("expected a list of components");
-  std::vector<ControllerComponentFactory> out;
   for (std::size_t i = 0; i < list.size(); ++i) {
     const YamlNode entry = list[i];
     if (!entry.isMap() || !entry.has("type")) throw entry.error("a component needs a 'type:'");
-    const std::string type = entry["type"].asString();
-    if (type == "include") {
-      for (auto& f : includeComponents(entry, baseDir, including)) out.push_back(std::move(f));
-      continue;
-    }
-    ControllerComponentParser parser;
-    std::string known;
-    {
-      Registry& r = registry();
-      std::lock_guard<std::mutex> lock(r.mutex);
-      const auto it = r.parsers.find(type);
-      if (it != r.parsers.end()) parser = it->second;
-      for (const auto& [t, p] : r.parsers) known += (known.empty() ? "" : ", ") + t;
-    }
-    if (!parser) throw entry["type"].error("unknown component type '" + type + "'; known: include, " + known);
-    out.push_back(parser(entry, baseDir));
+    if (entry["type"].asString() == "include") visitInclude(entry, baseDir, visit, including);
+    else visit(entry, baseDir);
   }
-  return out;
 }
 
 }  // namespace
 
-std::vector<ControllerComponentFactory> parseControllerComponents(const YamlNode& list, const std::string& baseDir) {
+void visitControllerComponentEntries(const YamlNode& list, const std::string& base_dir,
+                                     const ControllerComponentEntryVisitor& visit) {
   std::vector<std::string> including;
-  return parseComponents(list, baseDir, including);
+  visitEntries(list, base_dir, visit, including);
+}
+
+ControllerComponentFactory parseControllerComponent(const YamlNode& entry, const std::string& baseDir) {
+  if (!entry.isMap() || !entry.has("type")) throw entry.error("a component needs a 'type:'");
+  const std::string type = entry["type"].asString();
+  ControllerComponentParser parser;
+  std::string known;
+  {
+    Registry& r = registry();
+    std::lock_guard<std::mutex> lock(r.mutex);
+    const auto it = r.parsers.find(type);
+    if (it != r.parsers.end()) parser = it->second;
+    for (const auto& [t, p] : r.parsers) known += (known.empty() ? "" : ", ") + t;
+  }
+  if (!parser) throw entry["type"].error("unknown component type '" + type + "'; known: include, " + known);
+  return parser(entry, baseDir);
+}
+
+std::vector<ControllerComponentFactory> parseControllerComponents(const YamlNode& list, const std::string& baseDir) {
+  std::vector<ControllerComponentFactory> out;
+  visitControllerComponentEntries(list, baseDir, [&](const YamlNode& entry, const std::string& dir) {
+    out.push_back(parseControllerComponent(entry, dir));
+  });
+  return out;
 }
 
 ControllerDescription loadControllerDescription(const std::string& path) {

@@ -53,6 +53,13 @@ struct ControllerDescription {
 /** Parses a `components:` list (of a composition or scenario file) into recipes, in order; `base_dir` resolves
  *  relative paths. InputError with file:line:column:key for unknown types and bad entries. */
 std::vector<ControllerComponentFactory> parseControllerComponents(const YamlNode& list, const std::string& base_dir);
+/** One entry (not `include`) of such a list into its recipe. */
+ControllerComponentFactory parseControllerComponent(const YamlNode& entry, const std::string& base_dir);
+/** Calls `visit(entry, base_dir)` for each entry of a `components:` list, in order, with `include` entries replaced
+ *  by the entries of the files they name (base_dir: the folder of the file the entry is in). */
+using ControllerComponentEntryVisitor = std::function<void(const YamlNode& entry, const std::string& base_dir)>;
+void visitControllerComponentEntries(const YamlNode& list, const std::string& base_dir,
+                                     const ControllerComponentEntryVisitor& visit);
 /** Loads a reflex controller file or a composition file (InputError with file:line:column:key). */
 ControllerDescription loadControllerDescription(const std::string& path);
 /** The description of one reflex controller with the given parameters (the optimizer's samples). */

@@ -1,4 +1,6 @@
 #include "bioloco/io/YamlNode.h"
+
+#include <cstdio>
 #include "bioloco/io/EditDistance.h"
 
 #include <yaml-cpp/yaml.h>
@@ -131,6 +133,51 @@ YamlNode YamlNode::operator[](std::size_t index) const {
   impl->path = impl_->path + "[" + std::to_string(index) + "]";
   impl->mark = impl->node.Mark().line >= 0 ? impl->node.Mark() : impl_->mark;
   return YamlNode(std::move(impl));
+}
+
+YamlNode YamlNode::atPath(const std::string& dotted) const {
+  YamlNode n = *this;
+  std::size_t start = 0;
+  while (start <= dotted.size()) {
+    const std::size_t dot = dotted.find('.', start);
+    const std::string seg = dotted.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    if (seg.empty()) throw error("bad parameter path '" + dotted + "'");
+    if (n.isSequence()) {
+      std::size_t pick = n.size();
+      for (std::size_t i = 0; i < n.size() && pick == n.size(); ++i) {
+        const YAML::Node e = n.impl_->node[i];
+        for (const char* id : {"coordinate", "name"})
+          if (e.IsMap() && e[id].IsDefined() && e[id].IsScalar() && e[id].Scalar() == seg) pick = i;
+      }
+      if (pick == n.size() && !seg.empty() && seg.find_first_not_of("0123456789") == std::string::npos)
+        pick = std::stoul(seg);
+      if (pick >= n.size())
+        throw n.error("parameter path '" + dotted + "': no element with coordinate or name '" + seg + "'");
+      n = n[pick];
+    } else if (n.isMap()) {
+      if (!n.has(seg)) throw n.error("parameter path '" + dotted + "': no key '" + seg + "'" + suggestion(seg, n.keys()));
+      n = n[seg];
+    } else {
+      throw n.error("parameter path '" + dotted + "': '" + seg + "' below a scalar");
+    }
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  return n;
+}
+
+void YamlNode::setScalarAtPath(const std::string& dotted, double value) {
+  YamlNode n = atPath(dotted);
+  if (!n.isScalar()) throw n.error("parameter path '" + dotted + "' is not a number");
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", value);
+  n.impl_->node = std::string(buf);  // YAML::Node handles share the tree: this sets the scalar in place
+}
+
+std::string YamlNode::dump() const {
+  YAML::Emitter out;
+  out << impl_->node;
+  return out.c_str();
 }
 
 void YamlNode::expectKeys(std::initializer_list<std::string> required, std::initializer_list<std::string> optional) const {

@@ -83,6 +83,17 @@ class YamlNode {
   bool getBool(const std::string& key, bool fallback) const;
   std::string getString(const std::string& key, const std::string& fallback) const;
 
+  /** The node at a dotted parameter path below this one, e.g. "servos.hip_adduction_r.stance.kp_Nm_per_rad": each
+   *  segment is a map key or, in a list, selects the element whose `coordinate:` or `name:` equals it (else a
+   *  0-based index). The names of controller components' parameter tables are such paths. InputError naming the
+   *  path when it does not exist. */
+  YamlNode atPath(const std::string& dotted_path) const;
+  /** Replaces the scalar at `dotted_path` (as atPath()) with `value`, written with 17 significant digits (it reads back exactly); this
+   *  changes the YAML tree this node belongs to (use it on a tree of your own, e.g. one parsed from dump()). */
+  void setScalarAtPath(const std::string& dotted_path, double value);
+  /** This node as YAML text, which loadString() reads back to an equal tree. */
+  std::string dump() const;
+
   /** "FILE:LINE:COLUMN" of this node. */
   std::string location() const;
   /** Key path from the document root, e.g. "muscles.SOL.joints[0].r_m". */

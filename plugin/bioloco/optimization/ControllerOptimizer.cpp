@@ -86,7 +86,7 @@ OptimizationScenario parse(const YamlNode& root, const std::string& base_dir) {
     }
   }
   // Further controller components every sample is simulated with (e.g. pushes: docs/optimizer.md).
-  if (root.has("components")) s.components = parseControllerComponents(root["components"], base_dir);
+  if (root.has("components")) s.components = ControllerComponentList::parse(root["components"], base_dir);
 
   const YamlNode sim = root["simulation"];
   sim.expectKeys({"duration_s"}, {"integrator", "accuracy", "fixed_step_s", "check_interval_s", "robust_to"});
@@ -165,24 +165,52 @@ OptimizationScenario parse(const YamlNode& root, const std::string& base_dir) {
   if (!fr.isSequence() || fr.size() == 0) throw fr.error("expected a non-empty list of free parameters");
   for (std::size_t i = 0; i < fr.size(); ++i) {
     const YamlNode e = fr[i];
-    e.expectKeys({"name", "step"}, {"lower", "upper"});
+    e.expectKeys({"name", "step"}, {"lower", "upper", "also"});
     FreeParameter f;
     f.name = e.getString("name");
-    ControllerParameterInfo info;
-    try {
-      info = ReflexControllerParameterSpace::info(s.initial_controller, f.name);
-    } catch (const InputError& err) {
-      throw e["name"].error(err.what());
+    if (e.has("also")) {
+      const YamlNode a = e["also"];
+      if (!a.isSequence()) throw a.error("expected a list of parameter names");
+      for (std::size_t k = 0; k < a.size(); ++k) f.also.push_back(a[k].asString());
     }
     for (const auto& other : s.free)
+      for (const std::string& n : other.also)
+        if (n == f.name || other.name == f.name) throw e["name"].error("parameter '" + f.name + "' is listed twice");
+    for (const auto& other : s.free)
       if (other.name == f.name) throw e["name"].error("parameter '" + f.name + "' is listed twice");
-    f.initial = ReflexControllerParameterSpace::get(s.initial_controller, f.name);
     f.step = e.getDouble("step", Range::positive());
-    f.lower = e.getDouble("lower", info.min, Range::any());
-    f.upper = e.getDouble("upper", info.max, Range::any());
-    if (f.lower < info.min || f.upper > info.max)
-      throw e.error("bounds [" + g17(f.lower) + ", " + g17(f.upper) + "] leave the range the controller loader " +
-                    "accepts for " + f.name + ", [" + g17(info.min) + ", " + g17(info.max) + "]");
+    std::string component, path;
+    if (isComponentParameter(f.name, &component, &path)) {
+      // A component parameter: its range is checked when a sample's components are made; the scenario bounds it.
+      try {
+        f.initial = s.components.get(component, path);
+        for (const std::string& n : f.also) {
+          std::string c2, p2;
+          if (!isComponentParameter(n, &c2, &p2)) throw InputError("'" + n + "' is not a component parameter");
+          s.components.get(c2, p2);
+        }
+      } catch (const InputError& err) {
+        throw e["name"].error(err.what());
+      }
+      if (!e.has("lower") || !e.has("upper"))
+        throw e.error("a component parameter needs its 'lower' and 'upper' bounds");
+      f.lower = e.getDouble("lower", Range::any());
+      f.upper = e.getDouble("upper", Range::any());
+    } else {
+      ControllerParameterInfo info;
+      try {
+        info = ReflexControllerParameterSpace::info(s.initial_controller, f.name);
+        for (const std::string& n : f.also) ReflexControllerParameterSpace::info(s.initial_controller, n);
+      } catch (const InputError& err) {
+        throw e["name"].error(err.what());
+      }
+      f.initial = ReflexControllerParameterSpace::get(s.initial_controller, f.name);
+      f.lower = e.getDouble("lower", info.min, Range::any());
+      f.upper = e.getDouble("upper", info.max, Range::any());
+      if (f.lower < info.min || f.upper > info.max)
+        throw e.error("bounds [" + g17(f.lower) + ", " + g17(f.upper) + "] leave the range the controller loader " +
+                      "accepts for " + f.name + ", [" + g17(info.min) + ", " + g17(info.max) + "]");
+    }
     if (!(f.lower < f.upper)) throw e.error("lower must be < upper");
     if (f.initial < f.lower || f.initial > f.upper)
       throw e.error("the initial controller's value " + g17(f.initial) + " lies outside [" + g17(f.lower) + ", " +
@@ -212,10 +240,36 @@ Eigen::VectorXd physicalParameters(const OptimizationScenario& s, const Eigen::V
   return p;
 }
 
+bool isComponentParameter(const std::string& name, std::string* component, std::string* path) {
+  static const std::string prefix = "components.";
+  if (name.compare(0, prefix.size(), prefix) != 0) return false;
+  const std::size_t dot = name.find('.', prefix.size());
+  if (dot == std::string::npos || dot == prefix.size() || dot + 1 >= name.size()) return false;
+  if (component) *component = name.substr(prefix.size(), dot - prefix.size());
+  if (path) *path = name.substr(dot + 1);
+  return true;
+}
+
 ControllerSetup controllerAt(const OptimizationScenario& s, const Eigen::VectorXd& p) {
   ControllerSetup c = s.initial_controller;
-  for (Eigen::Index i = 0; i < p.size(); ++i) ReflexControllerParameterSpace::set(c, s.free[i].name, p(i));
+  for (Eigen::Index i = 0; i < p.size(); ++i) {
+    if (isComponentParameter(s.free[i].name)) continue;
+    ReflexControllerParameterSpace::set(c, s.free[i].name, p(i));
+    for (const std::string& n : s.free[i].also) ReflexControllerParameterSpace::set(c, n, p(i));
+  }
   return c;
+}
+
+ControllerComponentList componentsAt(const OptimizationScenario& s, const Eigen::VectorXd& p) {
+  ControllerComponentList list = s.components;
+  std::string component, path;
+  for (Eigen::Index i = 0; i < p.size(); ++i) {
+    if (!isComponentParameter(s.free[i].name, &component, &path)) continue;
+    list.set(component, path, p(i));
+    for (const std::string& n : s.free[i].also)
+      if (isComponentParameter(n, &component, &path)) list.set(component, path, p(i));
+  }
+  return list;
 }
 
 GaitObjectiveTerms evaluateController(const ModelDescription& model, const ControllerSetup& controller,
@@ -245,16 +299,28 @@ ControllerOptimizer::ControllerOptimizer(OptimizationScenario scenario, Controll
                                                          scenario_.simulation.duration_s);
   const SimulationOptions sim = scenario_.simulation;
   const std::vector<SimulationOptions> robust = scenario_.robust_to;
-  const std::vector<ControllerComponentFactory> components = scenario_.components;
+  const bool componentsFree = std::any_of(scenario_.free.begin(), scenario_.free.end(),
+                                          [](const FreeParameter& f) { return isComponentParameter(f.name); });
+  const std::vector<ControllerComponentFactory> fixedComponents = scenario_.components.factories();
   // The components are built in a check model now, so a scenario naming e.g. a body the model lacks fails here.
   GaitSimulation(*model, [&] {
     ControllerDescription d = reflexControllerDescription(scenario_.initial_controller.parameters,
                                                           scenario_.initial_controller.initial_state);
-    d.components.insert(d.components.end(), components.begin(), components.end());
+    d.components.insert(d.components.end(), fixedComponents.begin(), fixedComponents.end());
     return d;
   }());
-  evaluation_ = [model, objective, sim, robust, components](const Eigen::VectorXd&, const ControllerSetup& setup) {
+  auto shared = std::make_shared<const OptimizationScenario>(scenario_);  // the evaluations' own copy
+  evaluation_ = [model, objective, sim, robust, fixedComponents, componentsFree, shared](
+                    const Eigen::VectorXd& p, const ControllerSetup& setup) {
     const ModelDescription local = *model;  // no Simbody or model object is shared between threads
+    std::vector<ControllerComponentFactory> components = fixedComponents;
+    if (componentsFree) {
+      try {
+        components = componentsAt(*shared, p).factories();
+      } catch (const std::exception& e) {
+        return objective->failure("exception", e.what());
+      }
+    }
     GaitObjectiveTerms worst = evaluateController(local, setup, sim, *objective, components);
     // Only samples that walk under the main setting are checked: the worst of several runs of a fallen sample
     // cannot rank it better.
@@ -355,6 +421,7 @@ std::string ControllerOptimizer::fingerprint() const {
   f << ";muscle_set=" << (model.muscle_set_path.empty() ? "none" : fileHash(model.muscle_set_path));
   f << ";initial_controller=" << textHash(writeControllerYaml(scenario_.initial_controller));
   f << ";components=" << scenario_.components.size();
+  if (!scenario_.components.empty()) f << "/" << textHash(scenario_.components.toYaml());  // their contents
   return f.str();
 }
 
@@ -601,6 +668,32 @@ OptimizationResult ControllerOptimizer::run() {
   const double wallBefore = cp.wall_time_s;
   const int firstGeneration = cp.generation;
 
+  // With `components:`, best_composition.yaml is the whole controller: the best reflex file, the components with
+  // their free parameters at the best sample's values, and the initial state (a composition's own).
+  auto bestComposition = [&](const std::string& reflexYaml) {
+    const Eigen::VectorXd p = physicalParameters(scenario_, cp.best_x);
+    std::ostringstream y;
+    y << "# Best controller so far of bioloco optimize (written atomically each generation): the reflex controller\n"
+         "# best_controller.yaml (its provenance: scenario, seed, generations, evaluations, cost) with the scenario's\n"
+         "# components, their free parameters at the best sample's values.\n"
+         "format: bioloco-composition/1\n"
+      << "name: " << (scenario_.name.empty() ? std::string("optimized") : scenario_.name + "_optimized") << "\n"
+      << "components:\n  - {type: reflex, file: best_controller.yaml}\n"
+      << componentsAt(scenario_, p).toYaml();
+    // The initial state block of the reflex file, verbatim.
+    const std::size_t at = reflexYaml.find("\ninitial_state:");
+    if (at != std::string::npos) {
+      std::size_t end = at + 1;
+      while (end < reflexYaml.size()) {
+        const std::size_t nl = reflexYaml.find('\n', end);
+        const std::size_t next = nl == std::string::npos ? reflexYaml.size() : nl + 1;
+        if (end > at + 1 && next > end && reflexYaml[end] != ' ' && reflexYaml[end] != '\n') break;
+        end = next;
+      }
+      y << reflexYaml.substr(at + 1, end - at - 1);
+    }
+    return y.str();
+  };
   auto bestYaml = [&]() {
     const Eigen::VectorXd p = physicalParameters(scenario_, cp.best_x);
     ControllerSetup setup = controllerAt(scenario_, p);
@@ -700,7 +793,10 @@ OptimizationResult ControllerOptimizer::run() {
     cp.cmaes = es->serialize();
 
     // Best controller first, then the checkpoint: a checkpoint never points past the files it vouches for.
-    writeFileAtomically(bestPath, bestYaml());
+    const std::string best = bestYaml();
+    writeFileAtomically(bestPath, best);
+    if (!scenario_.components.empty())
+      writeFileAtomically((fs::path(options_.out_dir) / "best_composition.yaml").string(), bestComposition(best));
     writeFileAtomically(historyPath, historyCsv(cp.history));
     writeFileAtomically(checkpointPath, writeCheckpoint(cp));
 

@@ -22,6 +22,7 @@
 
 #include <Eigen/Dense>
 
+#include "bioloco/control/ControllerComponentList.h"
 #include "bioloco/control/ControllerComposition.h"
 #include "bioloco/control/ReflexControllerParameterSpace.h"
 #include "bioloco/model/ModelDescription.h"
@@ -33,7 +34,11 @@ namespace bioloco {
 
 /** One free parameter of a scenario. */
 struct FreeParameter {
-  std::string name;      ///< ReflexControllerParameterSpace name, e.g. "stance.G_SOL"
+  /** ReflexControllerParameterSpace name, e.g. "stance.G_SOL", or a component parameter
+   *  "components.<component>.<path>" (ControllerComponentList), e.g. "components.arms.alpha_arm". */
+  std::string name;
+  /** `also:` further parameters that take the same value (e.g. the left servo of a symmetric pair). */
+  std::vector<std::string> also;
   double initial = 0;    ///< p0, from the initial controller (file units)
   double step = 0;       ///< σ_i > 0 (file units): one unit of the normalized coordinate
   double lower = 0, upper = 0;  ///< bounds (file units; may be ∓infinity)
@@ -62,8 +67,11 @@ struct OptimizationScenario {
   CmaEsBoundsHandling bounds_handling = CmaEsBoundsHandling::kPiecewiseQuadratic;
   /** `components:` further controller components (control/ControllerComposition.h) every sample is simulated
    *  with, after the reflex controller: e.g. `push` perturbations, so that the optimizer sees pushes (paper §6). */
-  std::vector<ControllerComponentFactory> components;
+  ControllerComponentList components;
 };
+
+/** Whether a free-parameter name addresses a component ("components.<component>.<path>"); fills the parts. */
+bool isComponentParameter(const std::string& name, std::string* component = nullptr, std::string* path = nullptr);
 
 /** Loads and validates a scenario (InputError with file:line:column:key). */
 OptimizationScenario loadOptimizationScenario(const std::string& path);
@@ -75,6 +83,8 @@ OptimizationScenario parseOptimizationScenario(const std::string& yaml_text, con
 Eigen::VectorXd physicalParameters(const OptimizationScenario& scenario, const Eigen::VectorXd& x);
 /** The initial controller with the free parameters set to `p` (file units, scenario order). */
 ControllerSetup controllerAt(const OptimizationScenario& scenario, const Eigen::VectorXd& p);
+/** The scenario's components with their free parameters set to `p` (file units, scenario order). */
+ControllerComponentList componentsAt(const OptimizationScenario& scenario, const Eigen::VectorXd& p);
 
 /** Simulates one controller (with the further `components`, e.g. pushes) and scores it; never throws (an exception
  *  becomes a failure with its message). */
