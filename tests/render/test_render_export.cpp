@@ -307,9 +307,11 @@ TEST(RenderExport3D, PosesAndExportsUseTheModelsZ) {
     for (const auto& x : s.points) EXPECT_NEAR(x[2], s.leg == 0 ? 0.1 : -0.1, 1e-12) << s.body;
   }
   for (const auto& c : p.contacts) EXPECT_NEAR(c.position[2], c.leg == 0 ? 0.1 : -0.1, 1e-12) << c.name;
-  for (const auto& m : p.mtus) {  // HFL, GLU, HAM, RF start on the HAT at their hip's z
-    EXPECT_NEAR(m.origin[2], (m.leg == 0 ? 0.1 : -0.1) + 0.04, 1e-12) << m.name;
-    EXPECT_NEAR(m.insertion[2], (m.leg == 0 ? 0.1 : -0.1) + 0.04, 1e-12) << m.name;
+  // HFL, GLU, HAM, RF start on the HAT at their hip's z; the +z drawing aid (mtu_z_offset_m) is for planar
+  // models only.
+  for (const auto& m : p.mtus) {
+    EXPECT_NEAR(m.origin[2], m.leg == 0 ? 0.1 : -0.1, 1e-12) << m.name;
+    EXPECT_NEAR(m.insertion[2], m.leg == 0 ? 0.1 : -0.1, 1e-12) << m.name;
   }
   EXPECT_NEAR(p.grfs[0].force_N[2], 30.0, 1e-12);
   EXPECT_NEAR(p.grfs[0].point[2], 0.1, 1e-12);

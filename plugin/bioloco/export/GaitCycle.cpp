@@ -22,4 +22,21 @@ std::pair<double, double> lastGaitCycle(const GaitResult& result, int leg, doubl
   return {std::max(result.startTime(), t1 - fallback_s), t1};
 }
 
+PoseTimes filmstripPoseTimes(const GaitResult& result, int leg, int poses) {
+  PoseTimes p;
+  if (poses < 1) return p;
+  const auto td = findTouchDowns(result, leg);
+  if (td.size() >= 2) {
+    p.gait_cycle = true;
+    p.start_s = td[td.size() - 2], p.end_s = td.back();
+    for (int k = 0; k < poses; ++k) p.times_s.push_back(p.start_s + k * (p.end_s - p.start_s) / poses);
+    return p;
+  }
+  p.start_s = result.startTime(), p.end_s = result.endTime();
+  if (poses == 1) p.times_s.push_back(p.end_s);
+  else
+    for (int k = 0; k < poses; ++k) p.times_s.push_back(p.start_s + k * (p.end_s - p.start_s) / (poses - 1));
+  return p;
+}
+
 }  // namespace bioloco

@@ -17,4 +17,16 @@ std::vector<double> findTouchDowns(const GaitResult& result, int leg, double thr
  *  fewer than two touch-downs, the last `fallback_s` seconds of the record (or all of it). */
 std::pair<double, double> lastGaitCycle(const GaitResult& result, int leg = 0, double fallback_s = 1.2);
 
+/** The times a still of `poses` poses shows (a filmstrip). */
+struct PoseTimes {
+  bool gait_cycle = false;     ///< true: poses of the last complete gait cycle; false: the run has none
+  double start_s = 0, end_s = 0;
+  std::vector<double> times_s;
+};
+/** With two or more touch-downs of `leg`: `poses` poses of the last complete cycle [start, end), every
+ *  (end − start)/poses from start. Otherwise (a standing run, a fall before the second step) no gait cycle is
+ *  invented: `poses` poses evenly spaced over the whole record, its first and last rows included (one pose: the
+ *  last row). */
+PoseTimes filmstripPoseTimes(const GaitResult& result, int leg, int poses);
+
 }  // namespace bioloco

@@ -37,7 +37,8 @@ GaitPoser::GaitPoser(const GaitResult& result, PoserOptions options) : result_(r
     }
   const auto& d = result.model;
   leg_bodies_.resize(d.legs.size());
-  hip_z_.assign(d.legs.size(), 0.0);
+  hip_.assign(d.legs.size(), SimTK::Vec3(0));
+  segment_length_.assign(d.legs.size(), {0, 0, 0, 0});
   for (std::size_t k = 0; k < d.legs.size(); ++k) {
     const auto& L = d.legs[k];
     const char* joints[] = {"hip", "knee", "ankle"};
@@ -52,7 +53,7 @@ GaitPoser::GaitPoser(const GaitResult& result, PoserOptions options) : result_(r
       if (segs[j] == LegSegment::Thigh) {
         const auto* b = d.findBody(cd->body);
         if (b) leg_bodies_[k][int(LegSegment::Pelvis)] = b->parent;
-        if (b) hip_z_[k] = b->parent_frame.position_m[2];
+        if (b) hip_[k] = vec(b->parent_frame.position_m);
       }
     }
     std::array<long, 3> grf{};
@@ -68,6 +69,27 @@ GaitPoser::GaitPoser(const GaitResult& result, PoserOptions options) : result_(r
                        result.findColumn(columns::muscle(name, MuscleQuantity::TendonForce)),
                        result.findColumn(columns::muscle(name, MuscleQuantity::NormalizedFiberLength))});
     }
+  }
+  // Thigh and shank lengths: proximal joint to the next segment's joint.
+  for (std::size_t k = 0; k < d.legs.size(); ++k)
+    for (const LegSegment s : {LegSegment::Thigh, LegSegment::Shank}) {
+      const auto a = leg_bodies_[k].find(int(s)), b = leg_bodies_[k].find(int(s) + 1);
+      if (a == leg_bodies_[k].end() || b == leg_bodies_[k].end()) continue;
+      const auto *pa = d.findBody(a->second), *pb = d.findBody(b->second);
+      if (pa && pb && pb->parent == pa->name)
+        segment_length_[k][int(s)] = (vec(pb->parent_frame.position_m) - vec(pa->child_frame.position_m)).norm();
+    }
+  shapes_ = segmentShapes(d);
+  for (const auto& b : d.bodies) {
+    int side = -1;
+    for (std::size_t k = 0; k < d.legs.size() && side < 0; ++k) {
+      const std::string& sfx = d.legs[k].suffix;
+      if (!sfx.empty() && b.name.size() > sfx.size() && b.name.compare(b.name.size() - sfx.size(), sfx.size(), sfx) == 0)
+        side = int(k);
+    }
+    const auto it = body_leg_.find(b.name);
+    if (side < 0 && it != body_leg_.end()) side = it->second;
+    body_side_.push_back(side);
   }
   for (const GroundAxis a : kGroundAxes) com_columns_[int(a)] = result.findColumn(columns::comPosition(a));
   // Legs in one plane (a planar model): both hips at the same z in the default pose.
@@ -89,8 +111,12 @@ double GaitPoser::legZ(int leg) const {
   return (leg == 0 ? 0.5 : -0.5) * options_.leg_separation_m;
 }
 
-double GaitPoser::anchorZ(LegSegment segment, int leg) const {
-  return segment == LegSegment::Pelvis && leg >= 0 && leg < int(hip_z_.size()) ? hip_z_[leg] : 0.0;
+SimTK::Vec3 GaitPoser::anchorPoint(LegSegment segment, int leg, const double xy[2]) const {
+  if (leg < 0 || leg >= int(hip_.size())) return SimTK::Vec3(xy[0], xy[1], 0);
+  if (segment == LegSegment::Pelvis) return hip_[leg] + SimTK::Vec3(xy[0], xy[1], 0);
+  const double L = segment_length_[leg][int(segment)];
+  const double scale = segment != LegSegment::Foot && L > 0 ? L / kAnchorSegmentLength_m : 1.0;
+  return SimTK::Vec3(xy[0], xy[1] * scale, 0);
 }
 
 BodyPose GaitPoser::poseAt(double t) {
@@ -125,28 +151,37 @@ BodyPose GaitPoser::pose(const std::vector<double>& row, double t) {
     g[2] += legZ(it == body_leg_.end() ? -1 : it->second);
     return g;
   };
-  for (const auto& b : d.bodies) {
+  for (std::size_t bi = 0; bi < d.bodies.size(); ++bi) {
+    const auto& b = d.bodies[bi];
     PoseSegment s;
     s.body = b.name;
     const auto it = body_leg_.find(b.name);
     s.leg = it == body_leg_.end() ? -1 : it->second;
+    s.side = body_side_[bi];
+    s.root = b.parent == "ground";
+    const SimTK::Vec3 j0 = vec(b.child_frame.position_m);   // the proximal joint on the body
     std::vector<SimTK::Vec3> local;
     for (const auto& cp : d.contact_points)
       if (cp.body == b.name) local.push_back(vec(cp.position_m));
+    for (const auto& c : d.bodies) s.has_children = s.has_children || c.parent == b.name;
     if (!local.empty()) {
-      local.push_back({0, 0, 0});
+      local.push_back(j0);
       std::sort(local.begin(), local.end(), [](const SimTK::Vec3& a, const SimTK::Vec3& c) { return a[0] < c[0]; });
     } else {
-      SimTK::Vec3 distal(0);
+      SimTK::Vec3 distal = j0;
       for (const auto& c : d.bodies)
-        if (c.parent == b.name && vec(c.parent_frame.position_m).norm() > distal.norm())
+        if (c.parent == b.name && (vec(c.parent_frame.position_m) - j0).norm() > (distal - j0).norm())
           distal = vec(c.parent_frame.position_m);
-      if (distal.norm() < 0.01) distal = 2.0 * vec(b.com_m);
-      local = {SimTK::Vec3(0), distal};
+      if ((distal - j0).norm() < 0.01) distal = 2.0 * vec(b.com_m);
+      local = {j0, distal};
     }
     for (const auto& q : local) s.points.push_back(inGround(b.name, q));
+    s.shape = shapes_[bi];
+    SimTK::Transform X_GS = model_->getBody(b.name).getBodyTransform(state_) * shapes_[bi].frame;
+    X_GS.updP()[2] += legZ(s.leg);
+    s.shape.frame = X_GS;
     p.segments.push_back(std::move(s));
-    if (b.parent != "ground") p.joints.push_back({b.name, p.segments.back().leg, inGround(b.name, SimTK::Vec3(0))});
+    if (b.parent != "ground") p.joints.push_back({b.name, p.segments.back().leg, inGround(b.name, j0)});
     else p.pelvis = inGround(b.name, SimTK::Vec3(0));
   }
   for (const auto& cp : d.contact_points) {
@@ -161,13 +196,12 @@ BodyPose GaitPoser::pose(const std::vector<double>& row, double t) {
     PoseMtu u;
     u.name = m.name;
     u.leg = m.leg;
-    // Anchors lie in their leg's plane: on the pelvis (the trunk) at the hip's z, on leg segments at their z;
+    // Anchors lie in their leg's plane: on the pelvis (the trunk) from the hip, on leg segments at their z;
     // both ends then get the drawing aid's leg z, so the line stays with its leg.
-    u.origin = model_->getBody(ob->second).getBodyTransform(state_) *
-               SimTK::Vec3(a->origin_m[0], a->origin_m[1], anchorZ(a->origin_segment, m.leg));
-    u.insertion = model_->getBody(ib->second).getBodyTransform(state_) *
-                  SimTK::Vec3(a->insertion_m[0], a->insertion_m[1], anchorZ(a->insertion_segment, m.leg));
-    const double z = legZ(m.leg) + options_.mtu_z_offset_m;
+    u.origin = model_->getBody(ob->second).getBodyTransform(state_) * anchorPoint(a->origin_segment, m.leg, a->origin_m);
+    u.insertion =
+        model_->getBody(ib->second).getBodyTransform(state_) * anchorPoint(a->insertion_segment, m.leg, a->insertion_m);
+    const double z = legZ(m.leg) + (separate_legs_ ? options_.mtu_z_offset_m : 0.0);
     u.origin[2] += z;
     u.insertion[2] += z;
     u.activation = m.a >= 0 ? row[m.a] : 0.0;

@@ -7,9 +7,11 @@
  * of that time (grf_r_x_N, grf_r_y_N and, when recorded, grf_r_z_N). Nothing is flattened: a model whose legs
  * are apart in z is posed where Simbody puts it; a planar model (every point at z = 0) stays at z = 0.
  *
- * Segments: a polyline per body in Ground: the body origin (its proximal joint) to the farthest of its
- * children's joints; a body without a distal joint (the HAT) ends at twice its COM offset (0.70 m for GH2010);
- * a body with contact points (a foot) runs through them and its origin, ordered along the body x axis.
+ * Segments: a polyline per body in Ground: its proximal joint (the mobilizer frame on the body; the body origin
+ * in every model but the 3D humanoid's trunk) to the farthest of its children's joints; a body without a distal
+ * joint (the HAT) ends at twice its COM offset (0.70 m for GH2010); a body with contact points (a foot) runs
+ * through them and its origin, ordered along the body x axis. Each segment also carries its drawing volume
+ * (SegmentShape, export/SegmentShapes.h) posed in Ground, and its side (right/left) for colours.
  */
 #include <array>
 #include <map>
@@ -21,6 +23,7 @@
 
 #include "bioloco/simulation/GaitResult.h"
 #include "bioloco/export/MuscleAnchors.h"
+#include "bioloco/export/SegmentShapes.h"
 #include "bioloco/model/MusculoskeletalModel.h"
 
 namespace bioloco {
@@ -28,7 +31,13 @@ namespace bioloco {
 struct PoseSegment {
   std::string body;
   int leg = -1;                        ///< index into ModelDescription::legs, −1 for the trunk
+  /** Body side for drawing: the index of the leg whose suffix ends the body's name (upper_arm_r → the `_r`
+   *  leg, 0) or of the leg it belongs to; −1 for a central body (pelvis, trunk, head, HAT). */
+  int side = -1;
+  bool root = false;                   ///< the body joined to ground (pelvis, HAT)
+  bool has_children = false;           ///< another body is joined to it
   std::vector<SimTK::Vec3> points;     ///< polyline in Ground (m)
+  SegmentShape shape;                  ///< drawing volume, its frame in Ground (m)
 };
 struct PoseMtu {
   std::string name;                    ///< e.g. "SOL_r"
@@ -49,7 +58,7 @@ struct PoseGrf {
 struct BodyPose {
   double time_s = 0;
   std::vector<PoseSegment> segments;
-  std::vector<PosePoint> joints;       ///< child body origins (hip, knee, ankle of each leg)
+  std::vector<PosePoint> joints;       ///< proximal joint of every non-root body (hip, knee, ankle, back, ...)
   std::vector<PosePoint> contacts;
   std::vector<PoseMtu> mtus;           ///< only MTU types with anchors
   std::vector<PoseGrf> grfs;           ///< one per leg (zero force when the columns are absent)
@@ -62,7 +71,8 @@ struct PoserOptions {
    *  drawn at z = +s/2 (first leg) or −s/2 (second) from the model's z. 0, or a model whose hips are apart in z
    *  (a 3-D model), keeps the model's z. */
   double leg_separation_m = 0.0;
-  /** Rendering aid: MTU lines are moved this far towards +z beyond their leg (so they are seen over bones). */
+  /** Rendering aid for the same planar models: MTU lines are moved this far towards +z beyond their leg (so they
+   *  are seen over bones). A model whose hips are apart in z keeps its MTU lines at its own z. */
   double mtu_z_offset_m = 0.0;
 };
 
@@ -82,8 +92,9 @@ class GaitPoser {
  private:
   BodyPose pose(const std::vector<double>& row, double t);
   double legZ(int leg) const;
-  /** z of an MTU anchor in its segment's frame: the hip's z in the pelvis frame for pelvis anchors, else 0. */
-  double anchorZ(LegSegment segment, int leg) const;
+  /** An MTU anchor (x, y) of MuscleAnchors.h in its segment's body frame: on the pelvis from the leg's hip joint;
+   *  on the thigh and shank y scaled by the segment's length over GH2010's 0.5 m; on the foot as given. */
+  SimTK::Vec3 anchorPoint(LegSegment segment, int leg, const double xy[2]) const;
 
   const GaitResult& result_;
   PoserOptions options_;
@@ -97,7 +108,10 @@ class GaitPoser {
   std::vector<Mtu> mtus_;
   std::vector<std::array<long, 3>> grf_columns_;   // per leg (x, y, z), −1 when absent
   std::array<long, 3> com_columns_ = {-1, -1, -1};
-  std::vector<double> hip_z_;                      // per leg: the hip's z in the pelvis frame (m)
+  std::vector<SimTK::Vec3> hip_;                   // per leg: the hip joint in the pelvis frame (m)
+  std::vector<std::array<double, 4>> segment_length_;   // per leg, per LegSegment: proximal-distal joint (m)
+  std::vector<SegmentShape> shapes_;               // per body (model order), in the body frame
+  std::vector<int> body_side_;                     // per body: PoseSegment::side
   bool separate_legs_ = false;
   std::map<std::string, int> body_leg_;
   std::vector<std::map<int, std::string>> leg_bodies_;   // per leg: LegSegment → body name
