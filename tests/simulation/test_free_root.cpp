@@ -87,24 +87,25 @@ TEST(FreeRoot, TheRecordPosesTheFreeRootForExportsAndRendering) {
                                std::hypot(ts.at(row, ts.column("root_qy")), ts.at(row, ts.column("root_qz"))));
   EXPECT_NEAR(qn, 1.0, 1e-12);
   // The OpenSim motion gives the free root's orientation as pelvis tilt/list/rotation (body-fixed Z-X-Y, deg),
-  // which rebuild the recorded rotation.
+  // which rebuild the recorded rotation; as in OpenSim's models they come before the translations.
   const OpenSimTable mot = openSimCoordinates(result);
   ASSERT_EQ(mot.columns.size(), 1u + 3u + 3u);
-  EXPECT_EQ(mot.columns[4], "pelvis_tilt");
-  EXPECT_EQ(mot.columns[6], "pelvis_rotation");
+  EXPECT_EQ(mot.columns[1], "pelvis_tilt");
+  EXPECT_EQ(mot.columns[3], "pelvis_rotation");
+  EXPECT_EQ(mot.columns[4], "box_tx");
   double maxAngle = 0;
   for (std::size_t i = 0; i < ts.rows(); i += 7) {
     const SimTK::Rotation R(SimTK::Quaternion(ts.at(i, ts.column("root_qw")), ts.at(i, ts.column("root_qx")),
                                               ts.at(i, ts.column("root_qy")), ts.at(i, ts.column("root_qz"))));
     const double d = SimTK::Pi / 180;
     SimTK::Rotation back;
-    back.setRotationFromThreeAnglesThreeAxes(SimTK::BodyRotationSequence, mot.rows[i][4] * d, SimTK::ZAxis,
-                                             mot.rows[i][5] * d, SimTK::XAxis, mot.rows[i][6] * d, SimTK::YAxis);
+    back.setRotationFromThreeAnglesThreeAxes(SimTK::BodyRotationSequence, mot.rows[i][1] * d, SimTK::ZAxis,
+                                             mot.rows[i][2] * d, SimTK::XAxis, mot.rows[i][3] * d, SimTK::YAxis);
     EXPECT_LT((~R * back).convertRotationToAngleAxis()[0], 1e-6) << "row " << i;
-    maxAngle = std::max({maxAngle, std::abs(mot.rows[i][4]), std::abs(mot.rows[i][5]), std::abs(mot.rows[i][6])});
+    maxAngle = std::max({maxAngle, std::abs(mot.rows[i][1]), std::abs(mot.rows[i][2]), std::abs(mot.rows[i][3])});
   }
   EXPECT_GT(maxAngle, 0.01);  // the landing tips the box a little
-  EXPECT_EQ(mot.rows[0][4], 0.0);
+  EXPECT_EQ(mot.rows[0][1], 0.0);
 }
 
 TEST(FreeRoot, FallDetectionUsesTheHeightAlongTheUpAxis) {

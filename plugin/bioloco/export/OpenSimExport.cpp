@@ -32,37 +32,47 @@ OpenSimTable openSimCoordinates(const GaitResult& result) {
   t.name = result.model.name + "_coordinates";
   t.in_degrees = true;
   t.columns.push_back("time");
-  struct Src { std::size_t column; double offset, sign, scale; };
-  std::vector<Src> src;
-  for (const auto& c : result.model.coordinates) {
-    const std::string col = columns::coordinate(c.name, c.rotational);
-    // Inner angle in the table is in degrees (rotational): q_deg = (φ_deg − offset_deg)/sign.
-    src.push_back({result.table.column(col), c.rotational ? c.offset * 180.0 / kPi : c.offset, c.sign, 1.0});
-    t.columns.push_back(c.clinical_name.empty() ? c.name : c.clinical_name);
-  }
   // A quaternion root (free or ball) has no rotation coordinate: its orientation is written as OpenSim's pelvis
   // joint angles, body-fixed Z-X-Y (pelvis_tilt about z, pelvis_list about x, pelvis_rotation about y), from the
-  // recorded root quaternion.
+  // recorded root quaternion, in OpenSim's column order: before the root's translations (pelvis_tx, _ty, _tz).
   long q[4] = {-1, -1, -1, -1};
+  std::string root;
   for (const auto& b : result.model.bodies)
     if (b.parent == "ground" && b.mobilizer != MobilizerType::Weld) {
+      root = b.name;
       if (b.mobilizer == MobilizerType::Free || b.mobilizer == MobilizerType::Ball)
         for (int k = 0; k < 4; ++k) q[k] = result.findColumn(columns::rootOrientation(k));
       break;
     }
   const bool rootAngles = q[0] >= 0 && q[1] >= 0 && q[2] >= 0 && q[3] >= 0;
-  if (rootAngles)
-    for (const char* n : {"pelvis_tilt", "pelvis_list", "pelvis_rotation"}) t.columns.push_back(n);
+  // One source per output column: a coordinate column (q_deg = (φ_deg − offset_deg)/sign; translations in m), or
+  // root angle k (0 tilt, 1 list, 2 rotation).
+  struct Src { long column; double offset, sign; int root_angle; };
+  std::vector<Src> src;
+  auto addRootAngles = [&] {
+    const char* names[] = {"pelvis_tilt", "pelvis_list", "pelvis_rotation"};
+    for (int k = 0; k < 3; ++k) t.columns.push_back(names[k]), src.push_back({-1, 0, 1, k});
+  };
+  bool rootDone = !rootAngles;
+  for (const auto& c : result.model.coordinates) {
+    if (!rootDone && c.body == root) addRootAngles(), rootDone = true;
+    const std::string col = columns::coordinate(c.name, c.rotational);
+    src.push_back({long(result.table.column(col)), c.rotational ? c.offset * 180.0 / kPi : c.offset, c.sign, -1});
+    t.columns.push_back(c.clinical_name.empty() ? c.name : c.clinical_name);
+  }
+  if (!rootDone) addRootAngles();
   for (std::size_t r = 0; r < result.table.rows(); ++r) {
     std::vector<double> row{result.table.at(r, 0)};
-    for (const auto& s : src) row.push_back((result.table.at(r, s.column) - s.offset) / s.sign);
+    SimTK::Vec3 a(0);
     if (rootAngles) {
       const SimTK::Rotation R(SimTK::Quaternion(result.table.at(r, q[0]), result.table.at(r, q[1]),
                                                 result.table.at(r, q[2]), result.table.at(r, q[3])));
-      const SimTK::Vec3 a = R.convertThreeAxesRotationToThreeAngles(SimTK::BodyRotationSequence, SimTK::ZAxis,
-                                                                     SimTK::XAxis, SimTK::YAxis);
-      for (int k = 0; k < 3; ++k) row.push_back(a[k] * 180.0 / kPi);
+      a = R.convertThreeAxesRotationToThreeAngles(SimTK::BodyRotationSequence, SimTK::ZAxis, SimTK::XAxis,
+                                                  SimTK::YAxis);
     }
+    for (const auto& s : src)
+      row.push_back(s.root_angle >= 0 ? a[s.root_angle] * 180.0 / kPi
+                                      : (result.table.at(r, std::size_t(s.column)) - s.offset) / s.sign);
     t.rows.push_back(std::move(row));
   }
   return t;

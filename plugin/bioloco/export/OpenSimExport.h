@@ -8,7 +8,11 @@
  * coordinates (`inDegrees=yes`) and metres for translations. For models/gh2010_walker.yaml this is
  *   pelvis_tilt = −trunk_pitch, hip_flexion = 180 − φ_hip, knee_angle = −(180 − φ_knee) (negative in flexion),
  *   ankle_angle = 90 − φ_ankle (dorsiflexion positive), pelvis_tx/ty unchanged (m).
- * A coordinate without a clinical_name keeps its bioloco name.
+ * A coordinate without a clinical_name keeps its bioloco name. A free (or ball) root has no rotation coordinate:
+ * its recorded quaternion (root_qw ... root_qz) is written as `pelvis_tilt`, `pelvis_list`, `pelvis_rotation`
+ * (OpenSim's ground_pelvis joint: body-fixed rotations about z, x, y, degrees), placed before the root's first
+ * coordinate (pelvis_tx), as in OpenSim's models. For models/humanoid3d.yaml that is all 30 joint DOFs and the 6
+ * pelvis DOFs under Hamner et al. 2010's names (its neck_* columns have no counterpart there).
  *
  * `.sto` (muscle states, `inDegrees=no`): `time` and per MTU `/forceset/NAME/activation`,
  * `/forceset/NAME/fiber_length` (m, lCE/lopt × lopt), `/forceset/NAME/normalized_fiber_length` and
