@@ -16,8 +16,26 @@
 #include "bioloco/export/GaitCycle.h"
 #include "bioloco/io/InputError.h"
 #include "bioloco/render/DisplayGuard.h"
+#include "bioloco/render/PngImage.h"
 
 namespace bioloco {
+
+bool parseRenderView(const std::string& t, RenderView* out) {
+  if (t == "side") *out = RenderView::Side;
+  else if (t == "front") *out = RenderView::Front;
+  else if (t == "both") *out = RenderView::Both;
+  else return false;
+  return true;
+}
+
+const char* renderViewName(RenderView v) {
+  switch (v) {
+    case RenderView::Side: return "side";
+    case RenderView::Front: return "front";
+    case RenderView::Both: return "both";
+  }
+  return "?";
+}
 
 namespace {
 
@@ -73,7 +91,15 @@ RenderStats animate(const GaitResult& r, const RenderOptions& o, const std::func
   }
   if (x_min > x_max) x_min = x_max = 0;
   RenderWatchdog watchdog(o.watchdog_s, "rendering (first frame: opening the X display)");
-  GaitScene scene(sceneOptions(r, o.width, o.height, o.grf_arrows, o.com_trail));
+  const RenderView view = o.camera == CameraMode::Front && o.view == RenderView::Side ? RenderView::Front : o.view;
+  const CameraMode side_camera = o.camera == CameraMode::Front ? CameraMode::Follow : o.camera;
+  SceneOptions so = sceneOptions(r, o.width, o.height, o.grf_arrows, o.com_trail);
+  so.viewports = view == RenderView::Both ? 2 : 1;
+  GaitScene scene(so);
+  if (view == RenderView::Both) {
+    scene.setViewTitle(0, "side (walker's right)");
+    scene.setViewTitle(1, "front (walker's right on the left)");
+  }
   for (int k = 0; k < n; ++k) {
     const double t = t0 + k / o.fps;
     const BodyPose p = poser.poseAt(t);
@@ -86,7 +112,9 @@ RenderStats animate(const GaitResult& r, const RenderOptions& o, const std::func
     char label[64];
     std::snprintf(label, sizeof label, "t = %.2f s", t);
     scene.setLabel(label);
-    scene.setCamera(o.camera, p.com, x_min, x_max);
+    if (view == RenderView::Front) scene.setCamera(CameraMode::Front, p.com, 0, 0);
+    else scene.setCamera(side_camera, p.com, x_min, x_max);
+    if (view == RenderView::Both) scene.setCamera(CameraMode::Front, p.com, 0, 0, 1);
     sink(scene, k);
     watchdog.pet();
   }
@@ -142,31 +170,55 @@ RenderStats renderMovie(const GaitResult& r, const std::string& path, const Rend
   return s;
 }
 
-std::pair<double, double> renderFilmstrip(const GaitResult& r, const std::string& png, const FilmstripOptions& o) {
+PoseTimes renderFilmstrip(const GaitResult& r, const std::string& png, const FilmstripOptions& o) {
   requireDisplay();
   if (o.poses < 1) throw InputError("filmstrip needs at least one pose");
-  const auto cycle = lastGaitCycle(r, o.leg);
+  const PoseTimes times = filmstripPoseTimes(r, o.leg, o.poses);
   PoserOptions po;
   po.leg_separation_m = 0.2;
   po.mtu_z_offset_m = 0.04;
   GaitPoser poser(r, po);
+  std::vector<BodyPose> poses;
+  for (double t : times.times_s) poses.push_back(poser.poseAt(t));
   RenderWatchdog watchdog(60, "rendering the filmstrip (opening the X display)");
-  SceneOptions so = sceneOptions(r, o.width, o.height, true, false);
-  so.time_label = true;
-  so.grid_x_min_m = -1.5, so.grid_x_max_m = o.spacing_m * o.poses + 1.0;
-  GaitScene scene(so);
-  const double dt = (cycle.second - cycle.first) / o.poses;
-  for (int k = 0; k < o.poses; ++k) {
-    const BodyPose p = poser.poseAt(cycle.first + k * dt);
-    scene.addPose(p, SimTK::Vec3(k * o.spacing_m - p.com[0], 0, 0));
-  }
-  char label[128];
-  std::snprintf(label, sizeof label, "gait cycle %.2f-%.2f s (%d poses, every %.0f ms; legs: right light, left dark)",
-                cycle.first, cycle.second, o.poses, dt * 1000);
-  scene.setLabel(label);
-  scene.setCamera(CameraMode::Side, SimTK::Vec3(0), -0.2, (o.poses - 1) * o.spacing_m + 0.2);
-  scene.writePng(png);
-  return cycle;
+  char what[160];
+  if (times.gait_cycle)
+    std::snprintf(what, sizeof what, "gait cycle %.2f-%.2f s (%d poses, every %.0f ms", times.start_s, times.end_s,
+                  o.poses, (times.end_s - times.start_s) / o.poses * 1000);
+  else
+    std::snprintf(what, sizeof what, "no complete gait cycle: %d poses evenly spaced over %.2f-%.2f s (every %.0f ms",
+                  o.poses, times.start_s, times.end_s,
+                  o.poses > 1 ? (times.end_s - times.start_s) / (o.poses - 1) * 1000 : 0.0);
+  const double s = o.spacing_m, span = (o.poses - 1) * s;
+  auto strip = [&](bool front) {
+    SceneOptions so = sceneOptions(r, o.width, o.height, true, false);
+    so.time_label = true;
+    if (front) {
+      so.grid_x_min_m = -1.5, so.grid_x_max_m = 1.5;
+      so.grid_z_min_m = -span - 1.5, so.grid_z_max_m = 1.5;
+    } else {
+      so.grid_x_min_m = -1.5, so.grid_x_max_m = s * o.poses + 1.0;
+    }
+    GaitScene scene(so);
+    for (std::size_t k = 0; k < poses.size(); ++k) {
+      const BodyPose& p = poses[k];
+      scene.addPose(p, front ? SimTK::Vec3(-p.com[0], 0, -double(k) * s - p.com[2])
+                             : SimTK::Vec3(double(k) * s - p.com[0], 0, 0));
+    }
+    char label[256];
+    std::snprintf(label, sizeof label, "%s; %s)", what,
+                  front ? "front view, walker's right on the left, right side light" : "side view, right side light, left dark");
+    scene.setLabel(label);
+    if (front) scene.setCamera(CameraMode::Front, SimTK::Vec3(0, 0, -0.5 * span), -span - 0.2, 0.2, 0, true);
+    else scene.setCamera(CameraMode::Side, SimTK::Vec3(0), -0.2, span + 0.2, 0, true);
+    RgbImage img;
+    img.width = scene.width(), img.height = scene.height(), img.rgb = scene.captureRgb();
+    watchdog.pet();
+    return img;
+  };
+  if (o.view == RenderView::Both) writePng(png, stackVertically(strip(false), strip(true)));
+  else writePng(png, strip(o.view == RenderView::Front));
+  return times;
 }
 
 }  // namespace bioloco

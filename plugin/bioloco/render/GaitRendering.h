@@ -8,12 +8,22 @@
  */
 #include <string>
 
+#include "bioloco/export/GaitCycle.h"
 #include "bioloco/simulation/GaitResult.h"
 #include "bioloco/render/GaitScene.h"
 
 namespace bioloco {
 
+/** Which views a picture shows: the sagittal (side) view, the frontal view (camera ahead of the walker looking
+ *  back along −x: CameraPlacement.h), or both (movies and frames: side left, front right; filmstrips: the side
+ *  strip above the front strip). */
+enum class RenderView { Side, Front, Both };
+bool parseRenderView(const std::string& text, RenderView* out);
+const char* renderViewName(RenderView v);
+
 struct RenderOptions {
+  RenderView view = RenderView::Side;
+  /** Camera of the side view: follow or side (fixed); `front` is the same as view = Front. */
   CameraMode camera = CameraMode::Follow;
   double fps = 30;
   int width = 1280, height = 720;
@@ -34,14 +44,17 @@ RenderStats renderFrames(const GaitResult& result, const std::string& dir, const
 RenderStats renderMovie(const GaitResult& result, const std::string& path, const RenderOptions& options);
 
 struct FilmstripOptions {
-  int poses = 8;              ///< poses over the cycle
-  int width = 1920, height = 480;
+  int poses = 8;              ///< poses over the cycle (or the run)
+  int width = 1920, height = 480;   ///< of one strip (view Both: the image is twice as high)
   double spacing_m = 0.75;    ///< distance between neighbouring poses
   int leg = 0;                ///< cycle from this leg's touch-downs
+  RenderView view = RenderView::Side;
 };
-/** One image: the poses of the last complete gait cycle (export/GaitCycle.h) side by side, each shifted so its
- *  COM is at k·spacing. Returns the cycle [start, end) drawn. */
-std::pair<double, double> renderFilmstrip(const GaitResult& result, const std::string& png,
-                                          const FilmstripOptions& options);
+/** One image: the poses of the last complete gait cycle side by side, or, when the run has no complete cycle (a
+ *  standing run, a fall before the second step), poses evenly spaced over the whole run, said so in the image's
+ *  label (filmstripPoseTimes, export/GaitCycle.h). Side strip: each pose shifted along x so that its COM is at
+ *  k·spacing; front strip: shifted along −z (to the image's right) so that its COM is at x = 0, z = −k·spacing.
+ *  Returns the times drawn. */
+PoseTimes renderFilmstrip(const GaitResult& result, const std::string& png, const FilmstripOptions& options);
 
 }  // namespace bioloco

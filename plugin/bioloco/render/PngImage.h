@@ -1,5 +1,6 @@
 #pragma once
-/** @file Reading PNG files back (tests, checks): RGB bytes, rows bottom to top (VTK's order). */
+/** @file PNG files as RGB bytes, rows bottom to top (VTK's order): read back (tests, checks) and written
+ * atomically (composed images such as a two-row filmstrip). */
 #include <string>
 #include <vector>
 
@@ -13,5 +14,11 @@ struct RgbImage {
 
 /** Reads a PNG (gray, RGB or RGBA; alpha dropped); throws std::runtime_error naming the file when unreadable. */
 RgbImage readPng(const std::string& path);
+
+/** Writes `image` as an RGB PNG atomically (io/AtomicFile.h). */
+void writePng(const std::string& path, const RgbImage& image);
+
+/** `top` above `bottom` (equal widths; throws std::invalid_argument otherwise). */
+RgbImage stackVertically(const RgbImage& top, const RgbImage& bottom);
 
 }  // namespace bioloco
