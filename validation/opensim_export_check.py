@@ -19,6 +19,21 @@ What it checks
    computed with Simbody. Agreement means the .mot drives an OpenSim sagittal gait model into the same poses.
 Pass: |difference| <= 1e-6 (values written with 10 significant digits) and <= 1e-6 m for positions.
 
+A 3D result (a model with a free pelvis, e.g. models/humanoid3d.yaml: its .mot has `pelvis_list`) is checked
+instead by `check_3d`:
+1. OpenSim 4.6 reads the .mot (`opensim.TimeSeriesTable`), inDegrees=yes, as many rows as timeseries.csv with the
+   same times.
+2. Columns: `pelvis_tilt pelvis_list pelvis_rotation pelvis_tx pelvis_ty pelvis_tz`, then every coordinate of the
+   model file under its `clinical_name` (Hamner et al. 2010's OpenSim names; the neck has none there), in order.
+3. Values, every row and column, against the recorded timeseries columns: q = (phi - offset)/sign in degrees from
+   NAME_deg (offset, sign from the model file's coordinates), NAME_m for translations.
+4. The pelvis columns in OpenSim's own kinematics: a model with Hamner's ground_pelvis CustomJoint (rotations
+   pelvis_tilt about z, pelvis_list about x, pelvis_rotation about y; translations pelvis_tx/ty/tz along x, y, z
+   of ground) is driven by every .mot row; the pelvis orientation and origin OpenSim computes are compared with
+   the recorded root quaternion (root_qw..qz) and position (root_x/y/z_m).
+The Hamner 2010 OpenSim model itself is not used (not available offline here): this is a reading, column and
+values check, not a check of the whole 3D pose in Hamner's model.
+
 Usage: .venv/bin/python validation/opensim_export_check.py RESULT_DIR [--bioloco build/tools/bioloco]
 Writes the exports to RESULT_DIR/opensim_check/ and prints a summary; exit status 0 when everything passes.
 """
@@ -30,7 +45,9 @@ import subprocess
 import sys
 import xml.etree.ElementTree as ET
 
+import numpy as np
 import opensim as osim
+import yaml
 
 
 def read_csv(path):
@@ -90,6 +107,126 @@ def vtp_contacts(path):
     return [pts[3 * i:3 * i + 3] for i in conn]
 
 
+def find_model(result):
+    """The model file named in RESULT/summary.yaml (as written, or from the result folder's parents, or the repo)."""
+    with open(os.path.join(result, "summary.yaml")) as f:
+        path = yaml.safe_load(f)["model"]
+    candidates = [path]
+    d = os.path.abspath(result)
+    while True:
+        candidates.append(os.path.join(d, path))
+        if os.path.dirname(d) == d:
+            break
+        d = os.path.dirname(d)
+    candidates.append(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", path))
+    for c in candidates:
+        if os.path.exists(c):
+            return c
+    raise SystemExit("model %s of %s not found" % (path, result))
+
+
+def quat_matrix(w, x, y, z):
+    n = math.sqrt(w * w + x * x + y * y + z * z)
+    w, x, y, z = w / n, x / n, y / n, z / n
+    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+                     [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+                     [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
+
+
+def build_pelvis():
+    """Hamner's (gait2392's) ground_pelvis joint: a CustomJoint, rotations about z, x, y, translations x, y, z."""
+    m = osim.Model()
+    m.setName("ground_pelvis_only")
+    pelvis = osim.Body("pelvis", 1.0, osim.Vec3(0), osim.Inertia(0.1, 0.1, 0.1))
+    m.addBody(pelvis)
+    st = osim.SpatialTransform()
+    axes = [("pelvis_tilt", (0, 0, 1)), ("pelvis_list", (1, 0, 0)), ("pelvis_rotation", (0, 1, 0)),
+            ("pelvis_tx", (1, 0, 0)), ("pelvis_ty", (0, 1, 0)), ("pelvis_tz", (0, 0, 1))]
+    for k, (name, axis) in enumerate(axes):
+        ta = st.updTransformAxis(k)
+        names = osim.ArrayStr()
+        names.append(name)
+        ta.setCoordinateNames(names)
+        ta.setAxis(osim.Vec3(*axis))
+        ta.set_function(osim.LinearFunction(1.0, 0.0))
+    j = osim.CustomJoint("ground_pelvis", m.getGround(), osim.Vec3(0), osim.Vec3(0), pelvis, osim.Vec3(0),
+                         osim.Vec3(0), st)
+    m.addJoint(j)
+    m.finalizeConnections()
+    return m
+
+
+def check_3d(a, mot, ts, n):
+    """Reading, columns and values of a 3D model's .mot (see the module docstring)."""
+    failures, worst = [], {}
+
+    def check(what, got, want, tol=a.tol):
+        d = abs(got - want)
+        worst[what] = max(worst.get(what, 0.0), d)
+        if not d <= tol:
+            failures.append("%s: %.10g vs %.10g" % (what, got, want))
+
+    with open(find_model(a.result)) as f:
+        model = yaml.safe_load(f)
+    mt = osim.TimeSeriesTable(mot)
+    if mt.getTableMetaDataAsString("inDegrees") != "yes":
+        failures.append("mot inDegrees=%s" % mt.getTableMetaDataAsString("inDegrees"))
+    labels, cols, time = table_columns(mt)
+    coords = model["coordinates"]
+    root = [b["name"] for b in model["bodies"] if b["parent"] == "ground"][0]
+    expected = []
+    for c in coords:
+        if c["body"] == root and "pelvis_tilt" not in expected:
+            expected += ["pelvis_tilt", "pelvis_list", "pelvis_rotation"]
+        expected.append(c.get("clinical_name", c["name"]))
+    if labels != expected:
+        failures.append("mot columns %s" % labels)
+    joint = [c for c in coords if c["body"] != root]
+    if len(time) != n:
+        failures.append("mot rows %d vs %d" % (len(time), n))
+    for i in range(min(n, len(time))):
+        check("time", time[i], ts["time_s"][i], 1e-9)
+        for c in coords:
+            name = c.get("clinical_name", c["name"])
+            if c.get("type", "rotational") == "translational":
+                want = ts[c["name"] + "_m"][i]
+            else:
+                want = (ts[c["name"] + "_deg"][i] - c.get("offset_deg", 0.0)) / c.get("sign", 1)
+            check("coordinates (deg, m), %d columns" % len(coords), cols[name][i], want)
+    # Pelvis orientation and position in OpenSim's kinematics vs the recorded root.
+    pm = build_pelvis()
+    state = pm.initSystem()
+    cs = pm.getCoordinateSet()
+    body = pm.getBodySet().get("pelvis")
+    max_list = 0.0
+    for i in range(min(n, len(time))):
+        for name in ("pelvis_tilt", "pelvis_list", "pelvis_rotation"):
+            cs.get(name).setValue(state, math.radians(cols[name][i]), False)
+        for name in ("pelvis_tx", "pelvis_ty", "pelvis_tz"):
+            cs.get(name).setValue(state, cols[name][i], False)
+        pm.realizePosition(state)
+        X = body.getTransformInGround(state)
+        R = np.array([[X.R().get(r, k) for k in range(3)] for r in range(3)])
+        Rrec = quat_matrix(ts["root_qw"][i], ts["root_qx"][i], ts["root_qy"][i], ts["root_qz"][i])
+        # Rotation angle between them: |Q - I|_F = 2*sqrt(2)*sin(angle/2) (no acos near 1).
+        ang = 2 * math.asin(min(1.0, np.linalg.norm(Rrec.T @ R - np.eye(3)) / (2 * math.sqrt(2))))
+        check("pelvis orientation in OpenSim (rad)", ang, 0.0, 1e-7)
+        for k, axis in enumerate("xyz"):
+            check("pelvis origin in OpenSim (m)", X.p().get(k), ts["root_%s_m" % axis][i], 1e-6)
+        max_list = max(max_list, abs(cols["pelvis_list"][i]), abs(cols["pelvis_rotation"][i]))
+    print("OpenSim %s: %d rows, %s; .mot time + %d coordinate columns (%d joint DOFs + 6 pelvis), inDegrees=%s" %
+          (osim.__version__, n, model["name"], len(labels), len(joint), mt.getTableMetaDataAsString("inDegrees")))
+    print("  columns: %s" % " ".join(labels))
+    print("  max |pelvis_list|, |pelvis_rotation| (deg) %.3g" % max_list)
+    for k in sorted(worst):
+        print("  max |difference| %-44s %.3g" % (k, worst[k]))
+    if failures:
+        print("FAIL (%d): %s" % (len(failures), "; ".join(failures[:10])))
+        return 1
+    print("PASS")
+    return 0
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("result")
@@ -102,6 +239,8 @@ def main():
     for fmt, path in (("mot", mot), ("sto", sto), ("vtp", pvd)):
         subprocess.run([a.bioloco, "export", a.result, "--format", fmt, "--out", path], check=True)
     ts, n = read_csv(os.path.join(a.result, "timeseries.csv"))
+    if "pelvis_list" in osim.TimeSeriesTable(mot).getColumnLabels():
+        return check_3d(a, mot, ts, n)
     failures = []
     worst = {}
 
