@@ -92,13 +92,13 @@ TEST(SegmentShapes, EveryHumanoidBodyGetsAVolumeSizedFromTheModel) {
   EXPECT_NEAR(head.half_size_m[1], vec(d.findBody("head")->com_m).norm(), 1e-12);
 }
 
-TEST(SegmentShapes, PlanarWalkerHatIsAnEllipsoidUpFromTheHip) {
+TEST(SegmentShapes, PlanarWalkerHatIsACapsuleUpFromTheHip) {
   const ModelDescription d = loadModelDescription(src("models/gh2010_walker.yaml"));
   const auto shapes = segmentShapes(d);
   ASSERT_EQ(d.bodies[0].name, "hat");
-  EXPECT_EQ(shapes[0].kind, Kind::Ellipsoid);
+  EXPECT_EQ(shapes[0].kind, Kind::Capsule);
   EXPECT_NEAR(shapes[0].frame.p()[1], d.bodies[0].com_m[1], 1e-12);
-  EXPECT_NEAR(shapes[0].half_size_m[1], std::abs(d.bodies[0].com_m[1]), 1e-12);   // down to the hip
+  EXPECT_NEAR(shapes[0].half_size_m[1], std::abs(d.bodies[0].com_m[1]), 1e-12);   // hip to twice the COM
   EXPECT_NEAR(shapes[0].volume_m3(), d.bodies[0].mass_kg / kDrawingDensity_kg_per_m3, 1e-9);
   // The planar foot (contact points without radius on one line) still gets a box with its sole on them.
   for (std::size_t i = 0; i < d.bodies.size(); ++i)

@@ -103,12 +103,14 @@ std::vector<SegmentShape> segmentShapes(const ModelDescription& d) {
       h[small] = std::clamp(from_mass, h[small], std::max(h[small], std::min(h[o1], h[o2])));
       s.frame = SimTK::Transform(SimTK::Rotation(), 0.5 * (lo + hi));
       s.half_size_m = h;
-    } else if (distal.size() == 1) {
+    } else if (distal.size() == 1 || (b.parent == "ground" && (vec(b.com_m) - j0).norm() >= kMinJointDistance_m)) {
+      // One distal joint; or a root without one (a planar model's HAT: its hips at its origin) up to twice its COM.
+      const SimTK::Vec3 end = distal.size() == 1 ? distal[0] : j0 + 2.0 * (vec(b.com_m) - j0);
       s.kind = SegmentShape::Kind::Capsule;
-      const SimTK::Vec3 axis = distal[0] - j0;
+      const SimTK::Vec3 axis = end - j0;
       const double L = axis.norm();
       const double r = capsuleRadius(L, V);
-      s.frame = SimTK::Transform(alongY(axis), 0.5 * (j0 + distal[0]));
+      s.frame = SimTK::Transform(alongY(axis), 0.5 * (j0 + end));
       s.half_size_m = SimTK::Vec3(r, 0.5 * L, r);
     } else {
       s.kind = SegmentShape::Kind::Ellipsoid;

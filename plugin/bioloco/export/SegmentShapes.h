@@ -15,7 +15,9 @@
  *    (V = 4/3·π·a·b·c = m/ρ), at least the box's value and at most the next larger semi-axis;
  *  - a body with one child joint at least 1 cm away (thigh, shank, upper arm, forearm): a **capsule** from the
  *    proximal joint to that joint, radius from the mass (π·r²·L + 4/3·π·r³ = m/ρ), between 1 cm and L/4;
- *  - a body without one (head, hand; the HAT of a planar model, whose hips are at its origin): an **ellipsoid**
+ *  - the root of a planar model without one (the HAT, whose hips are at its origin): the same capsule from the
+ *    hip to twice its COM offset (the segment polyline's end);
+ *  - any other body without one (head, hand): an **ellipsoid**
  *    of revolution centred at the COM with its axis towards the proximal joint (semi-axis a = the distance, so
  *    that it reaches the joint), equatorial semi-axis b from the mass (V = 4/3·π·a·b²), at most a; a COM within
  *    1 cm of the joint gives a sphere of the mass's volume.
