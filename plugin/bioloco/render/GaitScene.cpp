@@ -288,7 +288,7 @@ GaitScene::GaitScene(const SceneOptions& o) : impl_(std::make_unique<Impl>()) {
     bar->SetOrientationToVertical();
     bar->SetWidth(0.06);
     bar->SetHeight(0.35);
-    bar->SetPosition(0.92, 0.55);
+    bar->SetPosition(views == 2 ? 0.84 : 0.92, 0.55);   // two viewports: room for the title in the half
     bar->GetTitleTextProperty()->SetColor(0.1, 0.1, 0.1);
     bar->GetLabelTextProperty()->SetColor(0.1, 0.1, 0.1);
     bar->GetTitleTextProperty()->SetFontSize(14);
