@@ -1,5 +1,6 @@
 // The shipped 2D controllers give the same summary numbers as the code they were optimized with (pinned at
-// 195685c, before the pipeline became model-agnostic): every summary quantity within 1e-12 relative. A refactor
+// 195685c, before the pipeline became model-agnostic), and the 3D humanoid's as when they were added: every
+// summary quantity within 1e-12 relative. A refactor
 // that changes any of these changed the physics or the controller, not only the code's shape.
 //
 // Regenerate (only when a change of the numbers is intended and explained in the commit):
@@ -39,6 +40,12 @@ const PinCase kCases[] = {
      IntegratorKind::SemiExplicitEuler2, 1.5},
     {"gh2010_walk_falls", "models/gh2010_walker_literal.yaml", "models/controllers/gh2010_walk.yaml",
      IntegratorKind::SemiExplicitEuler2, 2.0},
+    // The 3D humanoid (pinned when added): quiet standing under PD servos, and the §4.4 walking attempt before it
+    // falls (reflex legs, out-of-plane and arm servos, heading frame).
+    {"humanoid3d_stand_pd", "models/humanoid3d.yaml", "models/controllers/humanoid3d_stand_pd.yaml",
+     IntegratorKind::FixedSemiExplicitEuler, 1.0},
+    {"humanoid3d_walk_1.25", "models/humanoid3d.yaml", "models/controllers/humanoid3d_walk_1.25.yaml",
+     IntegratorKind::FixedSemiExplicitEuler, 1.5},
 };
 
 std::map<std::string, double> quantities(const SimulationSummary& s) {
