@@ -164,6 +164,9 @@ TEST(SimulateCommand, UnstableRunSaysSoAndExitsWith1) {
   const std::string summary = read(dir + "/summary.yaml");
   EXPECT_NE(summary.find("status: unstable"), std::string::npos) << summary;
   EXPECT_NE(summary.find("integrator failure"), std::string::npos) << summary;
+  // The state that went non-finite first is named instead of a guess at the cause.
+  EXPECT_NE(summary.find("first non-finite: soft joint limit of ankle_"), std::string::npos) << summary;
+  EXPECT_EQ(summary.find("stiff model?"), std::string::npos) << summary;
 }
 
 }  // namespace

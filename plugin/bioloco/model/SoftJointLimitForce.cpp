@@ -58,6 +58,9 @@ double SoftJointLimitForce::getIntegratedSquaredTorque(const State& s) const {
 void SoftJointLimitForce::setIntegratedSquaredTorque(State& s, double v) const {
   impl().forces_.updZ(s)[impl().z_] = v;
 }
+int SoftJointLimitForce::getZIndexInState(const State& s) const {
+  return s.getZStart(impl().forces_.getMySubsystemIndex()) + impl().z_;
+}
 const JointCoordinate& SoftJointLimitForce::getCoordinate() const { return impl().coord_; }
 const SoftJointLimitParameters& SoftJointLimitForce::getParameters() const { return impl().p_; }
 

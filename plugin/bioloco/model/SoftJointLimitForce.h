@@ -36,6 +36,8 @@ class SoftJointLimitForce : public CustomForceHandle {
   /** ∫τ² dt since the start (N²·m²·s). */
   double getIntegratedSquaredTorque(const SimTK::State& s) const;
   void setIntegratedSquaredTorque(SimTK::State& s, double value) const;
+  /** Index in State::getZ() of the ∫τ² state; Stage ≥ Model (for naming state entries in messages). */
+  int getZIndexInState(const SimTK::State& s) const;
   const JointCoordinate& getCoordinate() const;
   const SoftJointLimitParameters& getParameters() const;
 

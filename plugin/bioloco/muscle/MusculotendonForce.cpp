@@ -141,6 +141,9 @@ void MusculotendonForce::setNormalizedFiberLength(State& s, double l) const {
 }
 double MusculotendonForce::getMetabolicEnergy(const State& s) const { return impl().forces_.getZ(s)[impl().z_ + 2]; }
 void MusculotendonForce::setMetabolicEnergy(State& s, double e) const { impl().forces_.updZ(s)[impl().z_ + 2] = e; }
+int MusculotendonForce::getFirstZIndexInState(const State& s) const {
+  return s.getZStart(impl().forces_.getMySubsystemIndex()) + impl().z_;
+}
 double MusculotendonForce::getMtuLength(const State& s) const { return impl().mtuLength(s); }
 double MusculotendonForce::getMtuVelocity(const State& s) const { return impl().mtuVelocity(s); }
 const MusculotendonOutputs& MusculotendonForce::getOutputs(const State& s) const { return impl().outputs(s); }

@@ -59,6 +59,9 @@ class MusculotendonForce : public CustomForceHandle {
   /** Metabolic energy spent since the start (J), the integral of Ė. */
   double getMetabolicEnergy(const SimTK::State& s) const;
   void setMetabolicEnergy(SimTK::State& s, double joules) const;
+  /** Index in State::getZ() of this MTU's first Z state (a; l̃ and E follow); Stage ≥ Model. For naming state
+   *  entries in messages (e.g. the first non-finite one). */
+  int getFirstZIndexInState(const SimTK::State& s) const;
 
   /** MTU length from the joint angles (m). Stage ≥ Position (needs only q). */
   double getMtuLength(const SimTK::State& s) const;

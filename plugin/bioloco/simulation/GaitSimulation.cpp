@@ -12,18 +12,14 @@
 #include "bioloco/simulation/GaitRecorder.h"
 #include "bioloco/simulation/GaitStatistics.h"
 #include "bioloco/simulation/IntegratorFactory.h"
+#include "bioloco/simulation/NonFiniteDiagnosis.h"
+#include "bioloco/simulation/NonFiniteState.h"
 
 namespace bioloco {
 
 using SimTK::State;
 
 namespace {
-
-bool finite(const State& s) {
-  for (int i = 0; i < s.getNY(); ++i)
-    if (!std::isfinite(s.getY()[i])) return false;
-  return true;
-}
 
 /** The quantities of the summary that come from the end state (copying a whole State costs as much as ~20
  *  realizations: callgrind, docs/benchmarks.md). */
@@ -193,23 +189,22 @@ SimulationSummary GaitSimulation::run(const SimulationOptions& o, CsvTable* ts) 
   // The summary of an unstable run describes its last finite state.
   const std::vector<char> sagittal = sagittalLimits(*model_);
   EndQuantities lastGood = endQuantities(*model_, integ->getState(), sagittal);
-  const std::string fixedStepHint = isFixedStep(o.integrator) ? " (a fixed step too large for a stiff model? try an error-controlled "
-                                                "integrator, e.g. see2; docs/benchmarks.md)"
-                                              : "";
+  int failedChunk = 0;  // the chunk in which the run went non-finite or the integrator failed (1-based)
   for (int k = 1; k <= n; ++k) {
     const double t = std::min(k * chunk, o.duration_s);
     try {
       stepper.stepTo(t);
     } catch (const std::exception& e) {
       sum.status = "unstable";
-      sum.reason = std::string("integrator failure at t = ") + std::to_string(integ->getTime()) + " s: " + e.what() +
-                   fixedStepHint;
+      sum.reason = std::string("integrator failure at t = ") + std::to_string(integ->getTime()) + " s: " + e.what();
+      failedChunk = k;
       break;
     }
     const State& s = integ->getState();
-    if (!finite(s)) {
+    if (!isFiniteState(s)) {
       sum.status = "unstable";
-      sum.reason = "non-finite state at t = " + std::to_string(s.getTime()) + " s" + fixedStepHint;
+      sum.reason = "non-finite state at t = " + std::to_string(s.getTime()) + " s";
+      failedChunk = k;
       break;
     }
     sys.realize(s, SimTK::Stage::Velocity);
@@ -224,6 +219,15 @@ SimulationSummary GaitSimulation::run(const SimulationOptions& o, CsvTable* ts) 
       sum.reason = "fell at t = " + std::to_string(s.getTime()) + " s";
       if (o.stop_on_fall) break;
     }
+  }
+  if (failedChunk > 0) {
+    // Name the state that went non-finite first (a replay: only after a failure). Without one, the usual cause
+    // of a failure with every state finite is a fixed step too large for the model's fastest mode.
+    if (const auto cause = diagnoseNonFiniteRun(*this, o, failedChunk, chunk, integ->getState()))
+      sum.reason += "; first non-finite: " + cause->describe();
+    else if (isFixedStep(o.integrator))
+      sum.reason += " (a fixed step too large for a stiff model? try an error-controlled integrator, e.g. see2; "
+                    "docs/benchmarks.md)";
   }
   if (sum.status != "unstable") {
     sys.realize(integ->getState(), SimTK::Stage::Velocity);
@@ -252,6 +256,13 @@ SimulationSummary GaitSimulation::run(const SimulationOptions& o, CsvTable* ts) 
   sum.integrator_steps_attempted = integ->getNumStepsAttempted();
   sum.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   sum.real_time_factor = sum.wall_time_s > 0 ? sum.simulated_time_s / sum.wall_time_s : 0;
+  // Finite states can still give a non-finite summary number (e.g. a statistic of an overflowing acceleration):
+  // such a run is not "ok" either.
+  if (sum.status != "unstable")
+    if (const char* key = firstNonFiniteValue(sum)) {
+      sum.status = "unstable";
+      sum.reason = std::string("non-finite summary value ") + key + (sum.reason.empty() ? "" : " (" + sum.reason + ")");
+    }
   return sum;
 }
 

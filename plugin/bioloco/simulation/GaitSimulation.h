@@ -43,7 +43,8 @@ class GaitSimulation {
    *  below the ground, equilibrated muscles, initialized controllers. */
   SimTK::State makeInitialState() const;
   /** Runs; if `timeseries` is given it receives one row per record interval. Never throws for numerical
-   *  failure: the summary says unstable. */
+   *  failure: the summary says unstable (also when a summary number is not finite), and its reason names the
+   *  state entry that went non-finite first and when (a replay after the failure: NonFiniteDiagnosis.h). */
   SimulationSummary run(const SimulationOptions& options, CsvTable* timeseries = nullptr) const;
   /** Columns of the time series (fixed for a model). */
   std::vector<std::string> timeSeriesColumns() const;

@@ -43,4 +43,8 @@ struct SimulationSummary {
   long long integrator_steps_attempted = 0;  ///< including rejected steps
 };
 
+/** The name of the first number of `summary` that is NaN or ±inf (e.g. "distance_m"), or nullptr when all are
+ *  finite. A run whose summary has one is not "ok" (GaitSimulation::run reports it unstable). */
+const char* firstNonFiniteValue(const SimulationSummary& summary);
+
 }  // namespace bioloco
