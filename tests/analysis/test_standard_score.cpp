@@ -8,6 +8,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <sys/wait.h>
+
 #include "bioloco/io/CsvTable.h"
 #include "bioloco/io/InputError.h"
 #include "bioloco/analysis/HumanReference.h"
@@ -242,6 +244,62 @@ TEST(ValidationReport, BatchListsResultsThatCannotBeScored) {
   EXPECT_NEAR(validateResult(dirs[0], o).mass_kg, 70.0, 0);
   o.mass_kg = 0;
   EXPECT_THROW(validateResult(dirs[0], o), InputError);
+}
+
+/** Replaces cell `column` of line `line` (1-based; the header is line 1) of a CSV file. */
+void setCell(const fs::path& path, int line, std::size_t column, const std::string& value) {
+  std::ifstream in(path);
+  std::string text, l;
+  for (int n = 1; std::getline(in, l); ++n) {
+    if (n == line) {
+      std::size_t start = 0;
+      for (std::size_t c = 0; c < column; ++c) start = l.find(',', start) + 1;
+      const std::size_t end = l.find(',', start);
+      l.replace(start, end == std::string::npos ? std::string::npos : end - start, value);
+    }
+    text += l + "\n";
+  }
+  std::ofstream(path) << text;
+}
+
+TEST(ValidationReport, RefusesANonFiniteTimeSeriesValueNamingFileLineAndColumn) {
+  ValidationOptions o;
+  o.plots = false;
+  const fs::path base = freshSyntheticResult("bioloco_validate_nan", &o);
+  const fs::path series = base / "synth" / "timeseries.csv";
+  setCell(series, 302, 2, "nan");  // knee_flexion_r_deg at t = 3.00 s, inside a scored cycle
+  const std::string expected = series.string() + ":302: column 'knee_flexion_r_deg': non-finite value nan";
+  try {
+    validateResult((base / "synth").string(), o);
+    FAIL() << "a NaN was scored";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(expected, 0), 0u) << e.what();
+  }
+  // The command: exit status 2, the message on stderr, no score printed.
+  const fs::path log = base / "validate.log";
+  const std::string cmd = std::string(BIOLOCO_BINARY_DIR) + "/tools/bioloco validate " + (base / "synth").string() +
+                          " --reference-dir " + kData + " --transient 2 --no-plots --report " +
+                          (base / "report").string() + " > /dev/null 2> " + log.string();
+  const int rc = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(rc));
+  EXPECT_EQ(WEXITSTATUS(rc), 2);
+  const std::string err = slurp(log);
+  EXPECT_NE(err.find(expected), std::string::npos) << err;
+  EXPECT_EQ(err.find("nan |"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(base / "report" / "table.md"));
+}
+
+TEST(StandardScore, RefusesANonFiniteSimulatedCurve) {
+  const HumanReference ref = loadHumanReference(kData + "/walk-1.25.csv");
+  SimulatedCurves sim = meanOf(ref);
+  EXPECT_NO_THROW(scoreGait(sim, ref));
+  sim.moment_Nm_per_kg[kAnkle][40] = std::nan("");
+  try {
+    scoreGait(sim, ref);
+    FAIL() << "a NaN curve was scored";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("ankle moment curve is not finite at 40 %"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
+
+#include "bioloco/io/InputError.h"
 
 namespace bioloco {
 
@@ -36,6 +39,13 @@ double standardScore(const std::vector<double>& sim, const HumanCurve& human, do
 }
 
 GaitScores scoreGait(const SimulatedCurves& sim, const HumanReference& ref, const StandardScoreOptions& o) {
+  // A NaN would make every score "nan" silently (the time series is checked when read; this guards the rest).
+  for (int j = 0; j < 3; ++j)
+    for (const auto& [curve, what] : {std::pair{&sim.angle_deg[j], "angle"}, std::pair{&sim.moment_Nm_per_kg[j], "moment"}})
+      for (std::size_t i = 0; i < curve->size(); ++i)
+        if (!std::isfinite((*curve)[i]))
+          throw InputError(std::string("standard score: the simulated ") + jointName(j) + " " + what +
+                           " curve is not finite at " + std::to_string(i) + " % of the gait cycle");
   GaitScores g;
   g.angles = scoreAll(sim.angle_deg, ref.angle_deg, o.angle_sd_floor_deg, 0, false);
   g.moments = scoreAll(sim.moment_Nm_per_kg, ref.moment_Nm_per_kg, o.moment_sd_floor_Nm_per_kg, 0, false);

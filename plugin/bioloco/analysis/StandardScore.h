@@ -55,6 +55,7 @@ struct GaitScores {
   JointScores angles_aligned, moments_aligned;
 };
 
+/** Throws InputError naming the joint, the curve and the percent when a simulated curve has a NaN or infinity. */
 GaitScores scoreGait(const SimulatedCurves& sim, const HumanReference& ref, const StandardScoreOptions& options = {});
 
 }  // namespace bioloco

@@ -171,6 +171,7 @@ OpenSimTable parseOpenSimStorage(const std::string& text, const std::string& sou
 }
 
 void writeOpenSimFile(const GaitResult& result, const std::string& format, const std::string& path) {
+  result.table.requireFinite();  // loadGaitResult checks files; this also covers a result built in code
   if (format == "mot") writeFileAtomically(path, openSimCoordinates(result).toString());
   else if (format == "sto") writeFileAtomically(path, openSimMuscleStates(result).toString());
   else if (format == "grf") writeFileAtomically(path, openSimGroundReactions(result).toString());

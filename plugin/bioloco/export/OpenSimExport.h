@@ -48,7 +48,8 @@ OpenSimTable openSimGroundReactions(const GaitResult& result);
 OpenSimTable parseOpenSimStorage(const std::string& text, const std::string& source_name);
 
 /** Writes `result`'s coordinates, muscle states or ground reactions (`format`: "mot" | "sto" | "grf") atomically
- *  to `path`. */
+ *  to `path`. A NaN or infinite cell in the time series is an InputError naming its row and column (nothing is
+ *  written). */
 void writeOpenSimFile(const GaitResult& result, const std::string& format, const std::string& path);
 
 }  // namespace bioloco

@@ -1,5 +1,7 @@
 #include "bioloco/export/VtpSeriesExport.h"
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
@@ -85,24 +87,44 @@ std::string vtpOfPose(const BodyPose& p) {
 int writeVtpSeries(const GaitResult& result, const std::string& pvd_path, int stride) {
   namespace fs = std::filesystem;
   if (stride < 1) throw InputError("vtp stride must be >= 1");
+  result.table.requireFinite();  // loadGaitResult checks files; this also covers a result built in code
   fs::path pvd(pvd_path);
   if (pvd.extension() != ".pvd") pvd += ".pvd";
   const fs::path dir = pvd.parent_path() / (pvd.stem().string() + "_frames");
-  GaitPoser poser(result);
-  std::ostringstream c;
-  c << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n<Collection>\n";
-  int n = 0;
-  for (std::size_t r = 0; r < result.table.rows(); r += std::size_t(stride), ++n) {
-    const BodyPose p = poser.poseOfRow(r);
-    char name[32];
-    std::snprintf(name, sizeof name, "frame_%05d.vtp", n);
-    writeFileAtomically((dir / name).string(), vtpOfPose(p));
-    c << "  <DataSet timestep=\"" << num(p.time_s) << "\" group=\"\" part=\"0\" file=\"" << dir.filename().string() << "/"
-      << name << "\"/>\n";
+  // The frames go to a staging folder first, which then replaces the frame folder; the .pvd that lists them is
+  // written last. A failure on the way removes what this call wrote, so no half-written set is left.
+  const fs::path staging = dir.string() + ".tmp." + std::to_string(::getpid());
+  bool replaced = false;  // the old frame folder is gone and the new one is in its place
+  try {
+    GaitPoser poser(result);
+    fs::remove_all(staging);
+    fs::create_directories(staging);
+    std::ostringstream c;
+    c << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n<Collection>\n";
+    int n = 0;
+    for (std::size_t r = 0; r < result.table.rows(); r += std::size_t(stride), ++n) {
+      const BodyPose p = poser.poseOfRow(r);
+      char name[32];
+      std::snprintf(name, sizeof name, "frame_%05d.vtp", n);
+      writeFileAtomically((staging / name).string(), vtpOfPose(p));
+      c << "  <DataSet timestep=\"" << num(p.time_s) << "\" group=\"\" part=\"0\" file=\"" << dir.filename().string()
+        << "/" << name << "\"/>\n";
+    }
+    c << "</Collection>\n</VTKFile>\n";
+    fs::remove_all(dir);
+    replaced = true;
+    fs::rename(staging, dir);
+    writeFileAtomically(pvd.string(), c.str());
+    return n;
+  } catch (...) {
+    std::error_code ec;
+    fs::remove_all(staging, ec);
+    if (replaced) {  // the old set is already gone: leave none rather than frames without their .pvd
+      fs::remove_all(dir, ec);
+      fs::remove(pvd, ec);
+    }
+    throw;
   }
-  c << "</Collection>\n</VTKFile>\n";
-  writeFileAtomically(pvd.string(), c.str());
-  return n;
 }
 
 }  // namespace bioloco

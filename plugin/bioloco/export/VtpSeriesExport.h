@@ -20,8 +20,12 @@ namespace bioloco {
 /** The .vtp text of one pose. */
 std::string vtpOfPose(const BodyPose& pose);
 
-/** Writes PATH (a .pvd file) and its frame folder (PATH without .pvd + "_frames/"), every file atomically, one
- *  frame per recorded row (every `stride`-th row). Returns the number of frames. */
+/** Writes PATH (a .pvd file) and its frame folder (PATH without .pvd + "_frames/"), one frame per recorded row
+ *  (every `stride`-th row), as a set: the frames are written to a staging folder (PATH_frames.tmp.PID) that then
+ *  replaces the frame folder, and the .pvd comes last; on failure the staging folder (and, once the old set is
+ *  gone, the new frames and .pvd) are removed, so a half-written set is never left. A NaN or infinite cell in
+ *  the time series is an InputError naming its row and column, before anything is written. Returns the number
+ *  of frames. */
 int writeVtpSeries(const GaitResult& result, const std::string& pvd_path, int stride = 1);
 
 }  // namespace bioloco

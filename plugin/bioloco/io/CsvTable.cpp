@@ -1,5 +1,6 @@
 #include "bioloco/io/CsvTable.h"
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -75,8 +76,25 @@ CsvTable CsvTable::parse(const std::string& text, const std::string& source) {
       throw InputError(source + ":" + std::to_string(lineNo) + ": " + std::to_string(row.size()) +
                        " values, expected " + std::to_string(cols.size()));
     t.addRow(row);
+    t.lines_.push_back(static_cast<std::size_t>(lineNo));
   }
   return t;
+}
+
+std::string CsvTable::where(std::size_t row, std::size_t column) const {
+  const std::string name = "column '" + (column < columns_.size() ? columns_[column] : std::string("?")) + "'";
+  if (source_.empty()) return "row " + std::to_string(row + 1) + ": " + name;
+  return source_ + ":" + std::to_string(lineOf(row)) + ": " + name;
+}
+
+void CsvTable::requireFinite() const {
+  for (std::size_t i = 0; i < rows(); ++i)
+    for (std::size_t j = 0; j < columns_.size(); ++j) {
+      const double x = at(i, j);
+      if (std::isfinite(x)) continue;
+      throw InputError(where(i, j) + ": non-finite value " + (std::isnan(x) ? "nan" : x > 0 ? "inf" : "-inf") +
+                       " (data row " + std::to_string(i + 1) + "); refusing to use a table with NaN or infinity");
+    }
 }
 
 CsvTable CsvTable::read(const std::string& path) {

@@ -23,9 +23,22 @@ class CsvTable {
   /** Index of a column; throws InputError listing the columns if absent. */
   std::size_t column(const std::string& name) const;
 
+  /** Where the table came from: the file or source name given to parse()/read() ("" for a table built in code). */
+  const std::string& source() const { return source_; }
+  /** Line of `row` in the parsed text (1-based; the header is line 1, blank lines count); for a table built in
+   *  code, row + 2 as if it had been written by toString(). */
+  std::size_t lineOf(std::size_t row) const { return row < lines_.size() ? lines_[row] : row + 2; }
+  /** "SOURCE:LINE: column 'NAME'" (or "row R: column 'NAME'" without a source): where a cell is, for messages. */
+  std::string where(std::size_t row, std::size_t column) const;
+  /** Throws InputError "SOURCE:LINE: column 'NAME': non-finite value nan (row R of the data)" for the first NaN
+   *  or ±inf cell (row by row); returns when every cell is finite. Readers of results call it so that no NaN is
+   *  exported or scored. */
+  void requireFinite() const;
+
  private:
   std::vector<std::string> columns_;
   std::vector<double> data_;
+  std::vector<std::size_t> lines_;  // line of each parsed row in the source text
   std::string source_;
 };
 

@@ -77,6 +77,7 @@ GaitResult loadGaitResult(const std::string& dir, const GaitResultOptions& o) {
   r.table = CsvTable::read(series);
   if (r.table.columns().empty() || r.table.columns()[0] != columns::time())
     throw InputError(series + ": first column must be " + columns::time());
+  r.table.requireFinite();  // nothing downstream (exports, scores, renders) sees a NaN or infinity
   if (o.load_model) r.model = loadModelDescription(r.model_path);
   return r;
 }

@@ -54,7 +54,8 @@ struct GaitResultOptions {
 
 /** Loads DIR/summary.yaml, DIR/timeseries.csv (first column time_s) and the model. The model path is used as
  *  written when it exists (relative to the working directory), else relative to DIR and DIR's ancestors.
- *  Throws InputError naming the missing file, key or column. */
+ *  Throws InputError naming the missing file, key or column, and "DIR/timeseries.csv:LINE: column 'NAME':
+ *  non-finite value nan …" for a NaN or infinite cell (CsvTable::requireFinite). */
 GaitResult loadGaitResult(const std::string& dir, const GaitResultOptions& options);
 /** Same with default options; `model_override` (if not empty) replaces summary.yaml's model path. */
 GaitResult loadGaitResult(const std::string& dir, const std::string& model_override = "");
