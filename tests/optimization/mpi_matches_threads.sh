@@ -11,8 +11,9 @@ root=(); [ "$(id -u)" -eq 0 ] && root=(--allow-run-as-root)
 OMPI_MCA_rmaps_base_oversubscribe=1 "$mpiexec" "${root[@]}" --oversubscribe -np 2 \
   "$exe" optimize "$scenario" --out "$work/mpi" --threads 1 2> "$work/mpi.log"
 grep -q "2 MPI ranks" "$work/mpi.log" || { echo "FAIL: the MPI run did not use 2 ranks"; cat "$work/mpi.log"; exit 1; }
-# Wall times differ (a 'wall_time_s' line or key, and the last column of each history row); all else must match.
-strip() { grep -v -i "wall" "$1" | sed -E 's/^(([0-9]+ ){2}([^ ]+ ){5})[^ ]+$/\1/; s/^(([^,]+,){7})[^,]+$/\1/'; }
+# Wall times differ (a 'wall_time_s' line or key, and the last column of each history row), and with them the
+# checkpoint's checksum line; all else must match.
+strip() { grep -v -i -e "wall" -e "^checksum-" "$1" | sed -E 's/^(([0-9]+ ){2}([^ ]+ ){5})[^ ]+$/\1/; s/^(([^,]+,){7})[^,]+$/\1/'; }
 for f in checkpoint.txt generations.csv best_controller.yaml; do
   if ! diff <(strip "$work/threads/$f") <(strip "$work/mpi/$f") > "$work/$f.diff"; then
     echo "FAIL: $f differs between the threaded and the MPI run"; cat "$work/$f.diff"; exit 1

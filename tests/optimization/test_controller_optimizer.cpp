@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -16,6 +19,7 @@
 #include "bioloco/control/ArmSwing.h"
 #include "bioloco/control/ReflexControllerParameterSpace.h"
 #include "bioloco/io/InputError.h"
+#include "bioloco/io/TextHash.h"
 
 namespace bioloco {
 namespace {
@@ -290,6 +294,64 @@ TEST(ControllerOptimizer, ResumeRefusesAChangedProblemAndSaysWhatChanged) {
   // The same problem resumes.
   again.max_generations = 2;
   EXPECT_EQ(ControllerOptimizer(testScenario(), again, synthetic).run().generations, 2);
+}
+
+TEST(ControllerOptimizer, ResumeRefusesAHandEditedCheckpointAndAcceptsOneWithoutChecksum) {
+  const std::string dir = tmpDir("checkpoint_checksum");
+  ControllerOptimizerOptions first = quietOptions(dir, 1);
+  first.max_generations = 1;
+  ControllerOptimizer(testScenario(), first, synthetic).run();
+  const std::string path = dir + "/checkpoint.txt";
+  const std::string original = readFile(path);
+  // The last line is the checksum of everything before it.
+  const std::size_t last = original.rfind('\n', original.size() - 2) + 1;
+  ASSERT_EQ(original.compare(last, 17, "checksum-fnv1a64 "), 0) << original.substr(last);
+  EXPECT_EQ(original.substr(last + 17, 16), textHash(original.substr(0, last)));
+
+  ControllerOptimizerOptions again = quietOptions(dir, 1);
+  again.resume = true;
+  again.max_generations = 2;
+  // A hand edit (one digit of the generation count) is refused, naming the file.
+  std::string edited = original;
+  edited.replace(edited.find("\ngeneration 1\n"), 14, "\ngeneration 2\n");
+  std::ofstream(path) << edited;
+  try {
+    ControllerOptimizer(testScenario(), again, synthetic).run();
+    FAIL() << "an edited checkpoint was resumed";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_EQ(m.rfind(path + ": checksum mismatch", 0), 0u) << m;
+    EXPECT_NE(m.find("edited by hand or damaged"), std::string::npos) << m;
+  }
+  // An older checkpoint (no checksum line) resumes, with a warning.
+  std::ofstream(path) << original.substr(0, last);
+  std::vector<std::string> lines;
+  ControllerOptimizerOptions old = quietOptions(dir, 1, &lines);
+  old.resume = true;
+  old.max_generations = 2;
+  EXPECT_EQ(ControllerOptimizer(testScenario(), old, synthetic).run().generations, 2);
+  EXPECT_TRUE(std::any_of(lines.begin(), lines.end(), [](const std::string& l) {
+    return l.find("warning: ") != std::string::npos && l.find("has no checksum line") != std::string::npos;
+  }));
+  // The checkpoint it wrote has one again.
+  EXPECT_NE(readFile(path).find("\nchecksum-fnv1a64 "), std::string::npos);
+}
+
+TEST(ControllerOptimizer, RemovesStaleTemporaryFilesAtTheStart) {
+  const std::string dir = tmpDir("stale_temporaries");
+  const pid_t child = fork();
+  if (child == 0) _exit(0);
+  waitpid(child, nullptr, 0);  // a PID that no longer runs
+  const std::string stale = dir + "/checkpoint.txt.tmp." + std::to_string(child);
+  std::ofstream(stale) << "half a checkpoint";
+  std::vector<std::string> lines;
+  ControllerOptimizerOptions o = quietOptions(dir, 1, &lines);
+  o.max_generations = 1;
+  ControllerOptimizer(testScenario(), o, synthetic).run();
+  EXPECT_FALSE(fs::exists(stale));
+  EXPECT_TRUE(std::any_of(lines.begin(), lines.end(), [&](const std::string& l) {
+    return l == "[optimize] removed a stale temporary file " + stale;
+  }));
 }
 
 TEST(ControllerOptimizer, FailedEvaluationsGetTheWorstCostAndTheRunContinues) {

@@ -1,6 +1,9 @@
 // The walker simulation end to end: model + reflex controller + contact + integrator + summary and CLI.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -149,6 +152,23 @@ TEST(SimulateCommand, BadInputExitsWith2AndWritesNoSummary) {
                    src("models/controllers/gh2010_walk.yaml") + " --integrator euler --out " + out),
             2);
   EXPECT_FALSE(std::filesystem::exists(out + "/summary.yaml"));
+}
+
+TEST(SimulateCommand, RemovesStaleTemporaryFilesOfKilledWritersAtTheStart) {
+  const std::string out = tmpDir("cli_stale_temporaries");
+  const pid_t child = fork();
+  if (child == 0) _exit(0);
+  waitpid(child, nullptr, 0);  // a PID that no longer runs
+  const std::string stale = out + "/timeseries.csv.tmp." + std::to_string(child);
+  const std::string live = out + "/timeseries.csv.tmp." + std::to_string(getpid());
+  std::ofstream(stale) << "time_s\n0\n";
+  std::ofstream(live) << "time_s\n0\n";
+  ASSERT_EQ(runCli("simulate " + src("models/gh2010_walker.yaml") + " --controller " +
+                   src("models/controllers/walk_1.25_default.yaml") + " --duration 0.05 --out " + out),
+            0);
+  EXPECT_FALSE(std::filesystem::exists(stale));
+  EXPECT_TRUE(std::filesystem::exists(live));  // this test process still runs
+  std::filesystem::remove(live);
 }
 
 TEST(SimulateCommand, UnstableRunSaysSoAndExitsWith1) {

@@ -4,6 +4,7 @@
 #include "CommandLine.h"
 #include "bioloco/simulation/GaitResult.h"
 #include "bioloco/core/NumberFormat.h"
+#include "bioloco/io/AtomicFile.h"
 #include "bioloco/io/FolderLock.h"
 #include "bioloco/simulation/GaitSimulation.h"
 
@@ -62,6 +63,8 @@ int runSimulate(int argc, char** argv) {
   if (o.record_interval_s != 0) inRange("--record-interval", o.record_interval_s, 1e-4, o.duration_s, "s (or 0: summary only)");
 
   const FolderLock lock(out, "bioloco simulate");  // one writer per folder
+  for (const std::string& f : removeStaleTemporaryFiles(out))  // left by a killed writer
+    std::fprintf(stderr, "[simulate] removed a stale temporary file %s\n", f.c_str());
   prepareResultFolder(out);  // a stale summary must not vouch for this run
   char setting[64];
   if (isFixedStep(o.integrator)) std::snprintf(setting, sizeof setting, "step %.4g s = 1/%.0f s", o.fixed_step_s, 1 / o.fixed_step_s);

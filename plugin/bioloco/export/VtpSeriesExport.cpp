@@ -1,7 +1,5 @@
 #include "bioloco/export/VtpSeriesExport.h"
 
-#include <unistd.h>
-
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
@@ -93,7 +91,7 @@ int writeVtpSeries(const GaitResult& result, const std::string& pvd_path, int st
   const fs::path dir = pvd.parent_path() / (pvd.stem().string() + "_frames");
   // The frames go to a staging folder first, which then replaces the frame folder; the .pvd that lists them is
   // written last. A failure on the way removes what this call wrote, so no half-written set is left.
-  const fs::path staging = dir.string() + ".tmp." + std::to_string(::getpid());
+  const fs::path staging = temporaryPathFor(dir.string());
   bool replaced = false;  // the old frame folder is gone and the new one is in its place
   try {
     GaitPoser poser(result);

@@ -16,6 +16,7 @@
 #include "bioloco/control/ReflexControllerWiring.h"
 #include "bioloco/io/AtomicFile.h"
 #include "bioloco/io/FolderLock.h"
+#include "bioloco/io/TextHash.h"
 #include "bioloco/io/InputError.h"
 #include "bioloco/io/YamlNode.h"
 #include "bioloco/core/Units.h"
@@ -26,6 +27,7 @@ namespace {
 namespace fs = std::filesystem;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 const char* kCheckpointFormat = "bioloco-optimizer-checkpoint/1";
+const char* kChecksumKey = "checksum-fnv1a64";  // the checkpoint's last line: KEY HASH (io/TextHash.h)
 
 std::string resolve(const std::string& base_dir, const std::string& p) {
   fs::path path(p);
@@ -370,24 +372,6 @@ CmaEsOptions ControllerOptimizer::cmaesOptions() const {
 
 namespace {
 
-/** FNV-1a 64 of a text (hex). */
-std::string textHash(const std::string& text) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (char c : text) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
-  char buf[20];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
-}
-
-/** textHash of a file's bytes, or "missing". */
-std::string fileHash(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return "missing";
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  return textHash(bytes.str());
-}
-
 std::string simulationFingerprint(const SimulationOptions& o) {
   return toString(o.integrator) + "/" + g17(o.accuracy) + "/" + g17(o.fixed_step_s) + "/" + g17(o.duration_s) + "/" +
          g17(o.check_interval_s);
@@ -465,6 +449,7 @@ struct Checkpoint {
   GaitObjectiveTerms best_terms;
   std::vector<GenerationRecord> history;
   std::string cmaes;
+  bool had_checksum = true;  ///< read back: whether the file ended with a checksum line
 };
 
 std::string writeCheckpoint(const Checkpoint& c) {
@@ -490,17 +475,45 @@ std::string writeCheckpoint(const Checkpoint& c) {
     o << h.generation << " " << h.evaluations << " " << g17(h.best_cost) << " " << g17(h.generation_best) << " "
       << g17(h.generation_median) << " " << g17(h.sigma) << " " << h.failures << " " << g17(h.wall_time_s) << "\n";
   o << "cmaes\n" << c.cmaes;
-  return o.str();
+  std::string text = o.str();
+  if (!text.empty() && text.back() != '\n') text += '\n';
+  // Last line: the hash of everything before it, so that a hand-edited or damaged checkpoint is refused.
+  return text + kChecksumKey + " " + textHash(text) + "\n";
+}
+
+/** The checkpoint text without its checksum line, after checking it; `*had_checksum` says whether there was one
+ *  (checkpoints written before the checksum have none and are accepted). */
+std::string verifiedCheckpointText(const std::string& text, const std::string& path, bool* had_checksum) {
+  std::size_t end = text.size();
+  if (end > 0 && text[end - 1] == '\n') --end;
+  const std::size_t start = text.rfind('\n', end == 0 ? 0 : end - 1);
+  const std::size_t lineStart = start == std::string::npos ? 0 : start + 1;
+  const std::string last = text.substr(lineStart, end - lineStart);
+  const std::string prefix = std::string(kChecksumKey) + " ";
+  *had_checksum = last.rfind(prefix, 0) == 0;
+  if (!*had_checksum) return text;
+  const std::string body = text.substr(0, lineStart);
+  const std::string stored = last.substr(prefix.size()), actual = textHash(body);
+  if (stored != actual)
+    throw InputError(path + ": checksum mismatch (the last line says " + stored + ", the contents hash to " + actual +
+                     "): the checkpoint was changed after bioloco optimize wrote it (edited by hand or damaged), so "
+                     "--resume refuses it; restore the file, or start afresh in another folder");
+  return body;
 }
 
 Checkpoint readCheckpoint(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot read the checkpoint (run without --resume to start)");
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw InputError(path + ": cannot read the checkpoint (run without --resume to start)");
+  std::ostringstream whole;
+  whole << file.rdbuf();
+  bool hadChecksum = false;
+  std::istringstream in(verifiedCheckpointText(whole.str(), path, &hadChecksum));
   auto bad = [&](const std::string& what) { return InputError(path + ": corrupt checkpoint: " + what); };
   std::string line, key;
   std::getline(in, line);
   if (line != kCheckpointFormat) throw bad("expected '" + std::string(kCheckpointFormat) + "' on line 1");
   Checkpoint c;
+  c.had_checksum = hadChecksum;
   auto expect = [&](const char* k) -> std::istringstream {
     if (!std::getline(in, line)) throw bad(std::string("missing '") + k + "'");
     std::istringstream ls(line);
@@ -635,6 +648,8 @@ OptimizationResult ControllerOptimizer::run() {
   const auto start = Clock::now();
   if (options_.out_dir.empty()) throw InputError("the optimizer needs an output folder");
   const FolderLock lock(options_.out_dir, "bioloco optimize");  // one writer per output folder
+  for (const std::string& f : removeStaleTemporaryFiles(options_.out_dir))  // left by a killed writer
+    log("[optimize] removed a stale temporary file " + f);
   const std::string checkpointPath = (fs::path(options_.out_dir) / "checkpoint.txt").string();
   const std::string bestPath = (fs::path(options_.out_dir) / "best_controller.yaml").string();
   const std::string historyPath = (fs::path(options_.out_dir) / "generations.csv").string();
@@ -653,6 +668,9 @@ OptimizationResult ControllerOptimizer::run() {
       throw InputError(checkpointPath + ": the checkpoint was written for a different problem; --resume would mix "
                        "the costs of two runs. What differs (checkpoint → now):" +
                        fingerprintDifferences(loaded.fingerprint, cp.fingerprint));
+    if (!loaded.had_checksum)
+      log("[optimize] warning: " + checkpointPath + " has no checksum line (written by an older bioloco); resuming "
+          "without checking it for edits (the next checkpoint gets one)");
     cp = std::move(loaded);
     es = std::make_unique<CmaEs>(CmaEs::deserialize(cmaOptions, cp.cmaes));
     if (es->generation() != cp.generation) throw InputError(checkpointPath + ": generation count mismatch");
