@@ -354,6 +354,43 @@ TEST(ControllerOptimizer, RemovesStaleTemporaryFilesAtTheStart) {
   }));
 }
 
+TEST(ControllerOptimizer, ZeroGenerationsAreRefusedForANewRunAndAcceptedOnResume) {
+  auto refusal = [](const OptimizationScenario& s, const ControllerOptimizerOptions& o) -> std::string {
+    try {
+      ControllerOptimizer(s, o, synthetic).run();
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  // From the command line: the message names the option; nothing is created.
+  const std::string dir = tmpDir("zero_generations") + "/out";
+  ControllerOptimizerOptions o = quietOptions(dir, 1);
+  o.max_generations = 0;
+  EXPECT_EQ(refusal(testScenario(), o).rfind("--max-generations 0: a new run needs at least 1 generation", 0), 0u)
+      << refusal(testScenario(), o);
+  EXPECT_FALSE(fs::exists(dir));
+  // From the scenario file: the message names the file, line and key.
+  std::string text = scenarioText(8);
+  text.replace(text.find("max_generations: 6"), 18, "max_generations: 0");
+  const OptimizationScenario zero = parseOptimizationScenario(text, "zero.yaml", src("models/scenarios"));
+  const std::string m = refusal(zero, quietOptions(dir, 1));
+  EXPECT_EQ(m.rfind("zero.yaml:", 0), 0u) << m;
+  EXPECT_NE(m.find(": key 'cmaes.max_generations': 0: a new run needs at least 1 generation"), std::string::npos) << m;
+  EXPECT_FALSE(fs::exists(dir));
+  // Resuming with 0 reports the checkpoint's best (its files exist) and runs nothing more.
+  ControllerOptimizerOptions first = quietOptions(dir, 1);
+  first.max_generations = 1;
+  const auto one = ControllerOptimizer(testScenario(), first, synthetic).run();
+  ControllerOptimizerOptions resume = quietOptions(dir, 1);
+  resume.resume = true;
+  resume.max_generations = 0;
+  const auto again = ControllerOptimizer(testScenario(), resume, synthetic).run();
+  EXPECT_EQ(again.generations, 1);
+  EXPECT_EQ(again.best_cost, one.best_cost);
+  EXPECT_TRUE(fs::exists(dir + "/best_controller.yaml"));
+}
+
 TEST(ControllerOptimizer, FailedEvaluationsGetTheWorstCostAndTheRunContinues) {
   std::vector<std::string> lines;
   int calls = 0;

@@ -155,7 +155,10 @@ OptimizationScenario parse(const YamlNode& root, const std::string& base_dir) {
   const YamlNode cm = root["cmaes"];
   cm.expectKeys({}, {"population_size", "max_generations", "seed", "sigma", "bounds"});
   if (cm.has("population_size")) s.population_size = cm.getInt("population_size", Range::closed(2, 100000));
-  if (cm.has("max_generations")) s.max_generations = cm.getInt("max_generations", Range::closed(0, 1e9));
+  if (cm.has("max_generations")) {
+    s.max_generations = cm.getInt("max_generations", Range::closed(0, 1e9));  // 0: only to resume (run() checks)
+    s.max_generations_location = cm["max_generations"].location();
+  }
   if (cm.has("seed")) s.seed = static_cast<std::uint64_t>(cm.getInt("seed", Range::closed(0, 2147483647)));
   s.sigma = cm.getDouble("sigma", s.sigma, Range::positive());
   if (cm.has("bounds"))
@@ -647,6 +650,19 @@ OptimizationResult ControllerOptimizer::run() {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   if (options_.out_dir.empty()) throw InputError("the optimizer needs an output folder");
+  {
+    // A new run of 0 generations would evaluate nothing and write no best controller (yet report one): refused
+    // before anything is created. Resuming with 0 only reports the checkpoint's best, whose files exist.
+    const int total = options_.max_generations >= 0 ? options_.max_generations : scenario_.max_generations;
+    const std::string why = ": a new run needs at least 1 generation (0 would optimize nothing and write no best "
+                            "controller); 0 is accepted only with --resume";
+    if (!options_.resume && total < 1)
+      throw InputError(options_.max_generations >= 0
+                           ? "--max-generations " + std::to_string(total) + why
+                           : (scenario_.max_generations_location.empty() ? scenario_.file
+                                                                         : scenario_.max_generations_location) +
+                                 ": key 'cmaes.max_generations': " + std::to_string(total) + why);
+  }
   const FolderLock lock(options_.out_dir, "bioloco optimize");  // one writer per output folder
   for (const std::string& f : removeStaleTemporaryFiles(options_.out_dir))  // left by a killed writer
     log("[optimize] removed a stale temporary file " + f);

@@ -61,7 +61,9 @@ struct OptimizationScenario {
   std::vector<SimulationOptions> robust_to;
   GaitObjectiveWeights objective;
   int population_size = 16;      ///< λ
-  int max_generations = 100;     ///< total generations of the run (resume counts those done)
+  int max_generations = 100;     ///< total generations of the run (resume counts those done); ≥ 1 for a new run
+  /** FILE:LINE:COLUMN of `cmaes.max_generations` in the scenario file ("" when the file does not set it). */
+  std::string max_generations_location;
   std::uint64_t seed = 1;
   double sigma = 1.0;            ///< global σ₀ in normalized coordinates
   CmaEsBoundsHandling bounds_handling = CmaEsBoundsHandling::kPiecewiseQuadratic;
@@ -104,7 +106,10 @@ struct ControllerOptimizerOptions {
   /** Continue from out_dir/checkpoint.txt (InputError if missing). Without it, an existing checkpoint in
    *  out_dir is an InputError, so a long run is never overwritten by mistake. */
   bool resume = false;
-  int max_generations = -1;      ///< ≥ 0 overrides the scenario's total
+  /** ≥ 0 overrides the scenario's total. A new run (no `resume`) needs ≥ 1: 0 would optimize nothing and write
+   *  no controller, so run() refuses it (InputError naming the option or the scenario key); a resumed run may
+   *  pass 0 (it then only reports the checkpoint's best). */
+  int max_generations = -1;
   /** Receives the progress and failure lines; default: stderr. */
   std::function<void(const std::string&)> log;
   /** Evaluates a whole generation elsewhere (e.g. across MPI ranks, tools/bioloco/MpiGenerationEvaluator.cpp):
