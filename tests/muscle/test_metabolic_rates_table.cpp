@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <sys/wait.h>
 
 #include "bioloco/io/CsvTable.h"
@@ -97,6 +99,62 @@ TEST(MetabolicsCommand, MapsColumnsByName) {
   missing.addRow({0.5, 0.5});
   missing.write(d + "/missing.csv");
   EXPECT_EQ(run("missing.csv", "c.csv"), 2);  // bad input
+}
+
+TEST(MetabolicRatesTable, RefusesOutOfRangeAndNonFiniteInputsNamingFileLineAndColumn) {
+  const std::string d = test::freshOutputDir("metabolics_ranges");
+  const MetabolicEnergyModel met;
+  auto refusal = [&](const std::string& column, const std::string& value) -> std::string {
+    // The table as a file, with row 2 (line 3) of `column` replaced by `value`.
+    std::string text = states(metabolicStateColumns()).toString(17);
+    std::size_t line = text.find('\n', text.find('\n') + 1) + 1;  // start of line 3
+    const auto& cols = metabolicStateColumns();
+    const std::size_t k = std::size_t(std::find(cols.begin(), cols.end(), column) - cols.begin());
+    std::size_t start = line;
+    for (std::size_t c = 0; c < k; ++c) start = text.find(',', start) + 1;
+    const std::size_t end = std::min(text.find(',', start), text.find('\n', start));
+    text.replace(start, end - start, value);
+    const std::string path = d + "/" + column + ".csv";
+    std::ofstream(path) << text;
+    try {
+      metabolicRatesTable(met, CsvTable::read(path), path);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_EQ(refusal("activation", "1.5"), d + "/activation.csv:3: column 'activation': 1.5 is outside [0, 1]");
+  EXPECT_EQ(refusal("activation", "-0.1"), d + "/activation.csv:3: column 'activation': -0.1 is outside [0, 1]");
+  EXPECT_EQ(refusal("slow_twitch_fraction", "2"),
+            d + "/slow_twitch_fraction.csv:3: column 'slow_twitch_fraction': 2 is outside [0, 1]");
+  EXPECT_EQ(refusal("mass_kg", "0"), d + "/mass_kg.csv:3: column 'mass_kg': 0 kg; a muscle mass must be > 0");
+  EXPECT_EQ(refusal("mass_kg", "-1"), d + "/mass_kg.csv:3: column 'mass_kg': -1 kg; a muscle mass must be > 0");
+  EXPECT_EQ(refusal("fiber_velocity_mps", "nan"),
+            d + "/fiber_velocity_mps.csv:3: column 'fiber_velocity_mps': non-finite value nan");
+  EXPECT_EQ(refusal("activation", "1"), "");  // the bounds themselves are valid
+  EXPECT_EQ(refusal("slow_twitch_fraction", "0"), "");
+  // A table built in code: the source name and the row.
+  CsvTable t = states(metabolicStateColumns());
+  CsvTable bad(t.columns());
+  std::vector<double> row;
+  for (std::size_t j = 0; j < t.columns().size(); ++j) row.push_back(t.at(0, j));
+  row[1] = 7;  // activation
+  bad.addRow(row);
+  try {
+    metabolicRatesTable(met, bad, "states");
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "states: row 1: column 'activation': 7 is outside [0, 1]");
+  }
+  // The command exits with 2 and writes nothing.
+  const std::string cmd = std::string(BIOLOCO_BINARY_DIR) + "/tools/bioloco metabolics --input " + d +
+                          "/mass_kg.csv --out " + d + "/rates.csv > /dev/null 2> " + d + "/err.txt";
+  const int rc = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(rc));
+  EXPECT_EQ(WEXITSTATUS(rc), 2);
+  EXPECT_NE(test::readFile(d + "/err.txt").find("mass_kg.csv:3: column 'mass_kg': -1 kg"), std::string::npos)
+      << test::readFile(d + "/err.txt");
+  EXPECT_FALSE(std::filesystem::exists(d + "/rates.csv"));
 }
 
 }  // namespace

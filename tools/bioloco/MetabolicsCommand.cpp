@@ -18,7 +18,9 @@ const char* kHelp =
     "  mtu_force_N, force_length, optimal_fiber_length_m, max_contraction_velocity_lopt_per_s, mass_kg,\n"
     "  slow_twitch_fraction (other columns are ignored)\n"
     "RATES.csv: those columns in this order plus activation_heat_W, maintenance_heat_W, shortening_heat_W,\n"
-    "  work_rate_W, total_W (W, per muscle).\n";
+    "  work_rate_W, total_W (W, per muscle).\n"
+    "Refused as bad input (exit status 2, naming file, line and column): NaN or infinite values, activation or\n"
+    "  slow_twitch_fraction outside [0, 1], mass_kg <= 0.\n";
 }
 
 int runMetabolics(int argc, char** argv) {

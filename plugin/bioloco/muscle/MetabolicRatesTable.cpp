@@ -1,6 +1,8 @@
 #include "bioloco/muscle/MetabolicRatesTable.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 
 #include "bioloco/io/InputError.h"
 
@@ -45,6 +47,28 @@ CsvTable metabolicRatesTable(const MetabolicEnergyModel& met, const CsvTable& in
     const std::size_t k = std::size_t(std::find(names.begin(), names.end(), name) - names.begin());
     return in.at(row, col.at(k));
   };
+  // Numbers the model cannot mean: a NaN or infinity anywhere, activation or slow-twitch fraction outside [0, 1],
+  // a muscle mass ≤ 0. Each is refused naming the file, line and column (CsvTable::where).
+  auto where = [&](std::size_t row, const char* name) {
+    const std::size_t k = std::size_t(std::find(names.begin(), names.end(), name) - names.begin());
+    const std::string w = in.where(row, col.at(k));
+    return in.source().empty() ? source + ": " + w : w;
+  };
+  auto number = [](double x) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.9g", x);
+    return std::string(b);
+  };
+  for (std::size_t i = 0; i < in.rows(); ++i) {
+    for (const auto& n : names)
+      if (!std::isfinite(value(i, n.c_str())))
+        throw InputError(where(i, n.c_str()) + ": non-finite value " + number(value(i, n.c_str())));
+    for (const char* fraction : {"activation", "slow_twitch_fraction"})
+      if (!(value(i, fraction) >= 0.0 && value(i, fraction) <= 1.0))
+        throw InputError(where(i, fraction) + ": " + number(value(i, fraction)) + " is outside [0, 1]");
+    if (!(value(i, "mass_kg") > 0.0))
+      throw InputError(where(i, "mass_kg") + ": " + number(value(i, "mass_kg")) + " kg; a muscle mass must be > 0");
+  }
   std::vector<std::string> outCols = names;
   outCols.insert(outCols.end(), metabolicRateColumns().begin(), metabolicRateColumns().end());
   CsvTable out(outCols);

@@ -23,7 +23,9 @@ const std::vector<std::string>& metabolicStateColumns();
 const std::vector<std::string>& metabolicRateColumns();
 
 /** One output row per input row. Throws InputError "SOURCE: missing columns A, B (needed: ...)" listing every
- *  missing input column at once (`source_name` names the input, e.g. its file). */
+ *  missing input column at once (`source_name` names the input, e.g. its file), and "FILE:LINE: column 'NAME':
+ *  …" for a NaN or infinite input, an activation or slow_twitch_fraction outside [0, 1] or a mass_kg ≤ 0 (the
+ *  file and line of a table read by CsvTable::read; `source_name` and the row for a table built in code). */
 CsvTable metabolicRatesTable(const MetabolicEnergyModel& model, const CsvTable& states,
                              const std::string& source_name = "muscle states");
 
