@@ -220,7 +220,9 @@ SimulationSummary GaitSimulation::run(const SimulationOptions& o, CsvTable* ts) 
       if (o.stop_on_fall) break;
     }
   }
+  double diagnosisWall_s = 0;  // not part of the run's wall time (its real-time factor describes the simulation)
   if (failedChunk > 0) {
+    const auto diagnosis0 = std::chrono::steady_clock::now();
     // Name the state that went non-finite first (a replay: only after a failure). Without one, the usual cause
     // of a failure with every state finite is a fixed step too large for the model's fastest mode.
     if (const auto cause = diagnoseNonFiniteRun(*this, o, failedChunk, chunk, integ->getState()))
@@ -228,6 +230,7 @@ SimulationSummary GaitSimulation::run(const SimulationOptions& o, CsvTable* ts) 
     else if (isFixedStep(o.integrator))
       sum.reason += " (a fixed step too large for a stiff model? try an error-controlled integrator, e.g. see2; "
                     "docs/benchmarks.md)";
+    diagnosisWall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - diagnosis0).count();
   }
   if (sum.status != "unstable") {
     sys.realize(integ->getState(), SimTK::Stage::Velocity);
@@ -254,7 +257,7 @@ SimulationSummary GaitSimulation::run(const SimulationOptions& o, CsvTable* ts) 
   sum.integrator_steps = integ->getNumStepsTaken();
   sum.realizations = integ->getNumRealizations();
   sum.integrator_steps_attempted = integ->getNumStepsAttempted();
-  sum.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  sum.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count() - diagnosisWall_s;
   sum.real_time_factor = sum.wall_time_s > 0 ? sum.simulated_time_s / sum.wall_time_s : 0;
   // Finite states can still give a non-finite summary number (e.g. a statistic of an overflowing acceleration):
   // such a run is not "ok" either.
