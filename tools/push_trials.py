@@ -19,7 +19,8 @@ Inputs:  MODEL and CONTROLLER (a bioloco-controller/1 file with an initial_state
 Outputs: OUT/trials.csv (seed, survived, end_s and reason of a trial that fell or whose integration failed,
          every push as start_s@direction_deg, the last push before the end and how many came before it) and
          OUT/summary.csv (one row: name, model, controller, push force, duration, body, station, schedule, trials,
-         seeds, pushes, survivors, share with its 95 % Wilson interval, trials that ended after their first push,
+         seeds, pushes, survivors, share with its 95 % Wilson interval, trials that ended within 2.5 s of their first
+         push (a fall after a push is detected 1.1-2.3 s later here),
          integrator failures, median end time), read by tools/table1.sh. A trial whose integration fails
          (status unstable) counts as not surviving. Paths in the outputs are as given on the command line.
 
@@ -188,7 +189,8 @@ def main():
             "simulated_s": fmt(a.duration), "trials": n, "first_seed": a.first_seed, "last_seed": a.first_seed + n - 1,
             "pushes": sum(len(r["pushes"].split()) for r in rows), "survived": k, "share": "%.3f" % (k / n),
             "ci95_lo": "%.3f" % lo, "ci95_hi": "%.3f" % hi,
-            "ended_after_first_push": sum(1 for r in rows if not r["survived"] and r["pushes_before_end"] == 1),
+            "ended_within_2.5s_of_first_push": sum(1 for r in rows if not r["survived"] and float(r["end_s"]) <=
+                                                   float(r["pushes"].split()[0].split("@")[0]) + 2.5),
             "integrator_failures": sum(1 for r in rows if r["reason"].startswith("unstable")),
             "median_end_s": "%.2f" % sorted(float(r["end_s"]) for r in rows if r["end_s"])[(n - k) // 2] if k < n else ""}
     with open(os.path.join(out, "summary.csv"), "w", newline="") as f:

@@ -179,7 +179,7 @@ def main():
                "usual zero, so the **offset-removed** score (constant offset subtracted) is the fair ankle comparison. "
                "The paper's rows are against its own 20-subject treadmill data, which are not available."
                % datetime.date.today().isoformat())]
-    angle_rows, gait_rows, st_rows, points = [], [], [], []
+    angle_rows, gait_rows, st_rows, points, beyond = [], [], [], [], []
     qs = [("speed_mps", "speed (m/s)", "%.3f", "%.2f"), ("stride_time_s", "stride time (s)", "%.3f", "%.3f"),
           ("cadence_steps_per_min", "cadence (steps/min)", "%.1f", "%.1f"),
           ("step_length_m", "step length (m)", "%.3f", "%.3f"), ("stance_pct", "stance (% of cycle)", "%.1f", "%.1f")]
@@ -197,7 +197,8 @@ def main():
         net = (float(s["metabolic_energy_J"]) - float(s["basal_energy_J"])) / mass_dist if mass_dist else 0
         gait = reference.split("-")[0]
         points.append((name, gait, speed, cot, net))
-        gait_rows.append([name, "%.3f" % speed, "%.2f" % float(s["distance_m"]), s["steps"], "%.2f" % cot,
+        gait_rows.append([name, "%.3f" % speed, "%.2f" % float(s["distance_m"]), s["steps"],
+                          "%.3f" % float(s["stride_time_s"]), "%.2f" % cot,
                           "%.2f" % net, "%.1f" % float(s["mean_metabolic_rate_W"]), f2(row["moment_average"])])
         st = spatiotemporal(os.path.join(out, name))
         if st is None:
@@ -213,6 +214,10 @@ def main():
             rm, rs, _src = ref[(gait, v_ref, q)]
             z = "%+.1f" % ((m - rm) / rs) if rs > 0 else "—"
             cells += [(fs % m) + ((" ± " + fs % sd) if q != "speed_mps" else ""), (fr % rm) + " ± " + (fr % rs), z]
+        for q, label, _, _ in qs:
+            rm, rs, _src = ref[(gait, v_ref, q)]
+            if rs > 0 and abs(st[q][0] - rm) > 2 * rs:
+                beyond.append("%s %s (%+.1f)" % (name, label.split(" (")[0], (st[q][0] - rm) / rs))
         cells.append("%.1f" % st["grf_stance_pct"][0])
         cells.append(ref[(gait, v_ref, "stride_time_s")][2])
         st_rows.append(cells)
@@ -232,12 +237,14 @@ def main():
                 "between 10 subjects). **z** = (sim − human mean) / human SD. Speed: COM distance over those cycles "
                 "(human SD from Bovi's speed/height variation). Step length = speed × stride time / 2. The GRF "
                 "column is a cross-check of stance %: the share of samples with vertical GRF above 20 N."),
-               ("table", st_head, st_rows)]
+               ("table", st_head, st_rows),
+               ("p", "More than 2 human SDs away: " + (", ".join(beyond) if beyond else "none") + ".")]
     blocks += [("h2", "Gait and energy of each run (20 s)"),
                ("p", "From each run's `summary.yaml`. CoT = metabolic energy / (body mass × distance), gross "
                 "(including the model's basal rate, as `bioloco simulate` reports it); *without basal* subtracts the "
-                "basal energy. Net moments score: average standard score of the net joint moments (hip, knee, ankle)."),
-               ("table", ["row", "speed (m/s)", "distance (m)", "steps", "CoT (J/(kg·m))", "CoT without basal",
+                "basal energy. The whole-run stride time (`summary.yaml`) includes the start; the spatiotemporal table's "
+                "is after the 5 s transient. Net moments score: average standard score of the net joint moments (hip, knee, ankle)."),
+               ("table", ["row", "speed (m/s)", "distance (m)", "steps", "stride time, whole run (s)", "CoT (J/(kg·m))", "CoT without basal",
                           "metabolic rate (W)", "net moments score avg"], gait_rows)]
     have_fig = cot_plot(points, FIG) if points else False
     blocks += [("h2", "Cost of transport vs speed"),
@@ -254,7 +261,7 @@ def main():
                           r["trials"], "%s–%s" % (r["first_seed"], r["last_seed"]), r["pushes"],
                           "%s/%s" % (r["survived"], r["trials"]), "%.0f %%" % (100 * float(r["share"])),
                           "%.0f–%.0f %%" % (100 * float(r["ci95_lo"]), 100 * float(r["ci95_hi"])),
-                          r["ended_after_first_push"], r["median_end_s"] or "—", r["integrator_failures"]])
+                          r["ended_within_2.5s_of_first_push"], r["median_end_s"] or "—", r["integrator_failures"]])
         push_meta.append(r)
     blocks.append(("h2", "Push robustness"))
     if push_rows:
@@ -265,12 +272,15 @@ def main():
                     "`plugin/bioloco/control/BodyPush.h`, seed = the trial's seed) — and the controller's own "
                     "`initial_state`. A trial survives when the walker has not fallen at the end; an integrator "
                     "failure counts as a fall. The paper (§6) pushes its walkers with 100 N for 0.4 s on the torso. "
-                    "Every trial's first push starts at the same time (`first_s`), so trials that fall at that push "
-                    "differ only in its direction. Per trial (pushes, end time, reason): "
-                    "`results/table1/push/<row>_<force>N/trials.csv`."
+                    "Every trial's first push starts at the same time (`first_s`), in the same gait phase, so trials "
+                    "that fall after that push differ only in its direction (forward or backward): such sets are in "
+                    "effect two trials. Per trial (pushes, end time, reason): "
+                    "`results/table1/push/<row>_<force>N/trials.csv`. One set by hand: `python3 tools/push_trials.py "
+                    "models/gh2010_walker.yaml models/controllers/walk_1.25_default.yaml --trials 20 --force 100 "
+                    "--out results/push/nwalk` (options: `--help`)."
                     % (m0["simulated_s"], m0["body"], m0["station_m"].replace(" ", ", "), m0["schedule"])),
                    ("table", ["row", "controller", "force (N)", "push (s)", "N", "seeds", "pushes drawn", "survived",
-                              "share", "95 % CI (Wilson)", "fell at the 1st push", "median fall time (s)",
+                              "share", "95 % CI (Wilson)", "fell ≤ 2.5 s after the 1st push", "median fall time (s)",
                               "integrator failures"], push_rows)]
     else:
         blocks.append(("p", "Not run this time (`TABLE1_PUSH_TRIALS=0`, or no row walked): see `tools/push_trials.py`."))
