@@ -625,3 +625,37 @@ TEST(ControllerOptimizer, ComponentParametersAreFreeAndTheBestCompositionCarries
 
 }  // namespace
 }  // namespace bioloco
+
+namespace bioloco {
+namespace {
+
+// A scenario may scale MTU strengths on its model (a continuation towards a weakness experiment).
+TEST(ControllerOptimizer, ScenarioStrengthScalesTheModelsMuscles) {
+  const std::string base = src("models/scenarios");
+  const std::string head =
+      "format: bioloco-scenario/1\nmodel: ../gh2010_walker.yaml\ncontroller: ../controllers/walk_1.25_default.yaml\n"
+      "simulation: {duration_s: 2}\nobjective: {target_speed_mps: 1.25, failure_cost: 1.0e+6}\n"
+      "cmaes: {population_size: 2, max_generations: 1}\nfree:\n  - {name: stance.G_SOL, step: 0.1}\n";
+  const OptimizationScenario plain = parseOptimizationScenario(head, "plain.yaml", base);
+  const OptimizationScenario weak = parseOptimizationScenario(head + "strength: {HAM: 0.05, GLU: 0.05}\n", "weak.yaml", base);
+  EXPECT_TRUE(plain.strength_yaml.empty());
+  ASSERT_FALSE(weak.strength_yaml.empty());
+  const auto a = ControllerOptimizer(plain, quietOptions(tmpDir("strength_plain"), 1)).run();
+  const std::string weakDir = tmpDir("strength_weak");
+  const auto b = ControllerOptimizer(weak, quietOptions(weakDir, 1)).run();
+  EXPECT_NE(a.best_terms.cost, b.best_terms.cost);  // the hip extensors at 5 %: another walk (or a fall)
+  const std::string best = readFile(weakDir + "/best_controller.yaml");
+  EXPECT_NE(best.find("strength:"), std::string::npos) << best.substr(0, 2000);
+  EXPECT_NE(best.find("HAM: 0.05"), std::string::npos);
+  try {
+    parseOptimizationScenario(head + "strength: {HAMS: 0.5}\n", "bad_strength.yaml", base);
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("bad_strength.yaml:9:"), std::string::npos) << m;
+    EXPECT_NE(m.find("HAMS"), std::string::npos) << m;
+  }
+}
+
+}  // namespace
+}  // namespace bioloco

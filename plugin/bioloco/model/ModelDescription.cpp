@@ -232,20 +232,7 @@ ModelDescription parse(const YamlNode& root, const std::string& base_dir) {
       throw setNode.error("muscle set file '" + d.muscle_set_path + "' not found");
     d.muscle_set = loadMuscleSet(d.muscle_set_path);
     if (m.has("options")) applyMuscleOptions(m["options"], &d.muscle_set.curves);
-    if (m.has("strength")) {  // weakness experiments (paper §6): F0 of named MTU types scaled in every leg
-      const YamlNode s = m["strength"];
-      if (!s.isMap()) throw s.error("expected a map from muscle-set names to F0 factors, e.g. {GAS: 0.25}");
-      for (const std::string& type : s.keys()) {
-        MusculotendonParameters* found = nullptr;
-        std::string known;
-        for (auto& mp : d.muscle_set.muscles) {
-          if (mp.name == type) found = &mp;
-          known += (known.empty() ? "" : ", ") + mp.name;
-        }
-        if (!found) throw s[type].error("unknown muscle type '" + type + "' in " + d.muscle_set_path + "; known: " + known);
-        found->max_isometric_force_N *= s.getDouble(type, {0.0, 10.0, true});
-      }
-    }
+    if (m.has("strength")) applyMuscleStrength(m["strength"], &d);  // weakness experiments (paper §6)
     const YamlNode legs = sequence(m, "legs");
     std::set<std::string> suffixes;
     for (std::size_t i = 0; i < legs.size(); ++i) {
@@ -394,6 +381,20 @@ const CoordinateDescription* ModelDescription::findCoordinate(const std::string&
   for (const auto& c : coordinates)
     if (c.name == n) return &c;
   return nullptr;
+}
+
+void applyMuscleStrength(const YamlNode& s, ModelDescription* d) {
+  if (!s.isMap()) throw s.error("expected a map from muscle-set names to F0 factors, e.g. {GAS: 0.25}");
+  for (const std::string& type : s.keys()) {
+    MusculotendonParameters* found = nullptr;
+    std::string known;
+    for (auto& mp : d->muscle_set.muscles) {
+      if (mp.name == type) found = &mp;
+      known += (known.empty() ? "" : ", ") + mp.name;
+    }
+    if (!found) throw s[type].error("unknown muscle type '" + type + "' in " + d->muscle_set_path + "; known: " + known);
+    found->max_isometric_force_N *= s.getDouble(type, {0.0, 10.0, true});
+  }
 }
 
 ModelDescription loadModelDescription(const std::string& path) {

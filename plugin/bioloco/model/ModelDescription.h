@@ -13,6 +13,7 @@
 
 #include "bioloco/muscle/MuscleSet.h"
 #include "bioloco/core/IntegratorKind.h"
+#include "bioloco/io/YamlNode.h"
 
 namespace bioloco {
 
@@ -160,6 +161,11 @@ struct ModelDescription {
   const BodyDescription* findBody(const std::string& name) const;
   const CoordinateDescription* findCoordinate(const std::string& name) const;
 };
+
+/** Scales F0 of the named MTU types of the model's muscle set (in every leg) by the given factors (0, 10]: the
+ *  paper's weakness experiments (§6). `map` is e.g. `{HAM: 0.25}`, as the model file's `muscles: strength:` and a
+ *  scenario's `strength:`; factors multiply. InputError naming the key for an unknown type or a bad factor. */
+void applyMuscleStrength(const YamlNode& map, ModelDescription* model);
 
 /** Loads and validates a model file; the muscle set path is relative to the model file's folder. Unknown or
  *  missing keys, wrong types, out-of-range values and dangling names throw InputError naming file, line,

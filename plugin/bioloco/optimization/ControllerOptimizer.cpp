@@ -62,7 +62,7 @@ double median(std::vector<double> v) {
 
 OptimizationScenario parse(const YamlNode& root, const std::string& base_dir) {
   root.expectKeys({"format", "model", "controller", "free", "simulation", "objective", "cmaes"},
-                  {"name", "description", "components", "fixed"});
+                  {"name", "description", "components", "fixed", "strength"});
   root.expectFormat("bioloco-scenario/1");
   OptimizationScenario s;
   s.file = root.file();
@@ -89,6 +89,11 @@ OptimizationScenario parse(const YamlNode& root, const std::string& base_dir) {
   }
   // Further controller components every sample is simulated with (e.g. pushes: docs/optimizer.md).
   if (root.has("components")) s.components = ControllerComponentList::parse(root["components"], base_dir);
+  if (root.has("strength")) {
+    ModelDescription check = loadModelDescription(s.model_path);
+    applyMuscleStrength(root["strength"], &check);  // unknown types and bad factors are reported here
+    s.strength_yaml = root["strength"].dump();
+  }
 
   const YamlNode sim = root["simulation"];
   sim.expectKeys({"duration_s"}, {"integrator", "accuracy", "fixed_step_s", "check_interval_s", "robust_to"});
@@ -294,7 +299,12 @@ GaitObjectiveTerms evaluateController(const ModelDescription& model, const Contr
 
 ControllerOptimizer::ControllerOptimizer(OptimizationScenario scenario, ControllerOptimizerOptions options)
     : scenario_(std::move(scenario)), options_(std::move(options)) {
-  auto model = std::make_shared<const ModelDescription>(loadModelDescription(scenario_.model_path));
+  auto model = std::make_shared<const ModelDescription>([&] {
+    ModelDescription m = loadModelDescription(scenario_.model_path);
+    if (!scenario_.strength_yaml.empty())
+      applyMuscleStrength(YamlNode::loadString(scenario_.strength_yaml, scenario_.file + ": strength"), &m);
+    return m;
+  }());
   for (const auto& [joint, v] : scenario_.initial_controller.initial_state.joints_deg)
     if (!model->findCoordinate(joint))
       throw InputError(scenario_.controller_path + ": key 'initial_state.joints_deg." + joint +
@@ -407,6 +417,7 @@ std::string ControllerOptimizer::fingerprint() const {
   const ModelDescription model = loadModelDescription(scenario_.model_path);
   f << ";muscle_set=" << (model.muscle_set_path.empty() ? "none" : fileHash(model.muscle_set_path));
   f << ";initial_controller=" << textHash(writeControllerYaml(scenario_.initial_controller));
+  if (!scenario_.strength_yaml.empty()) f << ";strength=" << textHash(scenario_.strength_yaml);
   f << ";components=" << scenario_.components.size();
   if (!scenario_.components.empty()) f << "/" << textHash(scenario_.components.toYaml());  // their contents
   return f.str();
@@ -760,6 +771,12 @@ OptimizationResult ControllerOptimizer::run() {
         leaf("accuracy", formatDoubleExact(scenario_.simulation.accuracy)),
         leaf("fixed_step_s", formatDoubleExact(scenario_.simulation.fixed_step_s)),
     };
+    if (!scenario_.strength_yaml.empty()) {  // the model's F0 as the scenario scaled it
+      const YamlNode st = YamlNode::loadString(scenario_.strength_yaml, "strength");
+      std::vector<ProvenanceEntry> factors;
+      for (const std::string& k : st.keys()) factors.push_back(leaf(k, formatDoubleExact(st.getDouble(k))));
+      prov.push_back({"strength", "", factors});
+    }
     if (!scenario_.robust_to.empty()) {
       std::vector<ProvenanceEntry> robust;
       for (const auto& o : scenario_.robust_to)

@@ -70,6 +70,9 @@ struct OptimizationScenario {
   /** `components:` further controller components (control/ControllerComposition.h) every sample is simulated
    *  with, after the reflex controller: e.g. `push` perturbations, so that the optimizer sees pushes (paper §6). */
   ControllerComponentList components;
+  /** `strength:` F0 factors of MTU types applied to the model for this scenario (applyMuscleStrength), e.g. a
+   *  continuation towards a weakness experiment ({HAM: 0.5} on the way to the weak model's 0.25); empty: none. */
+  std::string strength_yaml;
 };
 
 /** Whether a free-parameter name addresses a component ("components.<component>.<path>"); fills the parts. */
