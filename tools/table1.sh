@@ -27,6 +27,8 @@ mkdir -p "$out"
 rows=(
   "swalk|models/gh2010_walker.yaml|models/controllers/swalk_1.0.yaml|walk-1.0|0.41 1.28 1.41 1.04"
   "nwalk|models/gh2010_walker.yaml|models/controllers/walk_1.25_default.yaml|walk-1.25|0.43 1.79 1.34 1.19"
+  "mintorque|models/gh2010_walker.yaml|models/controllers/mintorque_1.25.yaml|walk-1.25|1.35 1.79 4.32 2.49"
+  "minact|models/gh2010_walker.yaml|models/controllers/minact_1.25.yaml|walk-1.25|1.51 3.20 3.74 2.82"
   "fwalk|models/gh2010_walker.yaml|models/controllers/fwalk_1.5.yaml|walk-1.5|0.79 2.53 1.28 1.28"
   "vfwalk|models/gh2010_walker.yaml|models/controllers/vfwalk_1.75.yaml|walk-1.75|1.31 3.19 1.69 2.06"
 )
