@@ -1,6 +1,6 @@
-# HAM weak (Wang et al. 2012 §6), continuation stage 1 of 2: 1.25 m/s on the default walker with HAM at 50 % of
+# HAM weak (Wang et al. 2012 §6), continuation stage 1 of 3: 1.25 m/s on the default walker with HAM at 50 % of
 # its F0 (scenario `strength:`), from nwalk, which falls at 1.3 s on it (at 75 %: 2.7 s; at 25 %: 1.1 s), so the
-# weakness is reached in two steps; stage 2 is weak_ham_1.25.yaml (25 %, the paper's).
+# weakness is reached in steps: weak_ham_0.35_1.25.yaml (35 %), then weak_ham_1.25.yaml (25 %, the paper's).
 # Run: bioloco optimize models/scenarios/weak_ham_0.5_1.25.yaml --out results/opt_weak_ham_0.5_1.25 --threads 2
 # Objective: docs/optimizer.md.
 format: bioloco-scenario/1
