@@ -72,6 +72,35 @@ if [ "$push_trials" -gt 0 ]; then
   done
 fi
 
+# The paper's experiments (§6): name | model | controller | the paper's outcome. Each is simulated 20 s and measured
+# against nwalk by tools/table1_report.py (minimum stance knee flexion, stance knee extension moment, ...).
+experiments=(
+  "HAM weak (50 %, continuation stage 1)|@HAM:0.5|models/controllers/weak_ham_0.5_1.25.yaml|(intermediate)"
+  "HAM weak (35 %, continuation stage 2)|@HAM:0.35|models/controllers/weak_ham_0.35_1.25.yaml|(intermediate)"
+  "HAM weak|models/gh2010_walker_weak_ham.yaml|models/controllers/weak_ham_1.25.yaml|knee hyperextension: minimum knee flexion 2 deg vs 9 deg in nwalk"
+  "GAS+SOL weak|models/gh2010_walker_weak_gas_sol.yaml|models/controllers/weak_gas_sol_1.25.yaml|mild crouch (more stance knee flexion)"
+  "VAS weak|models/gh2010_walker_weak_vas.yaml|models/controllers/weak_vas_1.25.yaml|quadriceps avoidance (less stance knee extension moment)"
+)
+exps=()
+for e in "${experiments[@]}"; do
+  IFS='|' read -r ename emodel econtroller eoutcome <<< "$e"
+  tag=$(echo "$ename" | tr -c 'A-Za-z0-9' '_')
+  if [ ! -f "$econtroller" ]; then skipped+=("$ename: $econtroller not optimized yet"); continue; fi
+  if [[ "$emodel" == @* ]]; then   # the default walker with one MTU type's F0 scaled (a scenario's strength:)
+    IFS=':' read -r etype efactor <<< "${emodel#@}"
+    emodel="$out/model_$tag.yaml"
+    sed -e "s|set: muscles/|set: $PWD/models/muscles/|" -e "/^muscles:/a\  strength: {$etype: $efactor}" \
+      models/gh2010_walker.yaml > "$emodel"
+  fi
+  echo "[table1] experiment $ename: simulating $econtroller (20 s)"
+  if $bin simulate "$emodel" --controller "$econtroller" --duration 20 --out "$out/exp_$tag" > "$out/exp_$tag.log" 2>&1 ||
+     grep -q "^status: fell" "$out/exp_$tag/summary.yaml" 2>/dev/null; then
+    exps+=("$ename|$out/exp_$tag|$eoutcome")
+  else
+    skipped+=("$ename: simulation failed: $(tail -1 "$out/exp_$tag.log")")
+  fi
+done
+
 py=python3
 python3 -c 'import matplotlib' 2>/dev/null || { [ -x .venv/bin/python ] && py=.venv/bin/python; }
-$py tools/table1_report.py "$out" "${validated[@]/#/V:}" "${skipped[@]/#/S:}" "${pushes[@]/#/P:}"
+$py tools/table1_report.py "$out" "${validated[@]/#/V:}" "${skipped[@]/#/S:}" "${pushes[@]/#/P:}" "${exps[@]/#/E:}"

@@ -163,11 +163,63 @@ def cot_plot(points, path):
     return True
 
 
+def knee_measures(run_dir):
+    """Stance knee measures of a 20 s run after the 5 s transient, both legs: minimum knee flexion in stance (deg,
+    flexion = 180 - the GH2010 inner knee angle; stance = phases 0 and 1; the minimum over all stance samples), the
+    maximum, and the range of the stance knee muscle moment
+    (N m, the largest knee muscle torque in stance: the knee MTUs' net moment on the inner angle, extension +)."""
+    rows = [r for r in csv.DictReader(open(os.path.join(run_dir, "timeseries.csv"))) if float(r["time_s"]) >= 5]
+    out = {}
+    flex, ext = [], []
+    for leg in "rl":
+        st = [r for r in rows if r["phase_" + leg] in ("0", "1")]
+        flex += [180 - float(r["knee_%s_deg" % leg]) for r in st]
+        col = "knee_%s_muscle_torque_Nm" % leg
+        if st and col in st[0]:
+            ext += [float(r[col]) for r in st]
+    out["min_stance_knee_flexion_deg"] = min(flex) if flex else float("nan")
+    out["max_stance_knee_flexion_deg"] = max(flex) if flex else float("nan")
+    out["stance_knee_muscle_torque_range_Nm"] = (min(ext), max(ext)) if ext else (float("nan"), float("nan"))
+    s = summary(os.path.join(run_dir, "summary.yaml"))
+    out["status"] = s.get("status", "?")
+    out["speed"] = float(s.get("mean_speed_mps", "nan"))
+    out["time"] = float(s.get("simulated_time_s", "nan"))
+    return out
+
+
+def experiments_block(out, exps, nwalk):
+    """The paper's experiments (§6) against nwalk: minimum and maximum stance knee flexion and the stance knee
+    muscle moment range, next to the paper's qualitative outcome."""
+    blocks = [("h2", "Experiments (paper §6)")]
+    rows = []
+    if nwalk:
+        m = knee_measures(os.path.join(out, "nwalk"))
+        lo, hi = m["stance_knee_muscle_torque_range_Nm"]
+        rows.append(["nwalk (reference)", "ok", "%.3f" % m["speed"], "%.1f" % m["min_stance_knee_flexion_deg"],
+                     "%.1f" % m["max_stance_knee_flexion_deg"], "%.0f .. %.0f" % (lo, hi), "paper: 9 deg minimum knee flexion"])
+    for name, run_dir, outcome in exps:
+        m = knee_measures(run_dir)
+        lo, hi = m["stance_knee_muscle_torque_range_Nm"]
+        status = m["status"] if m["status"] == "ok" else "%s at %.1f s" % (m["status"], m["time"])
+        rows.append([name, status, "%.3f" % m["speed"], "%.1f" % m["min_stance_knee_flexion_deg"],
+                     "%.1f" % m["max_stance_knee_flexion_deg"], "%.0f .. %.0f" % (lo, hi), outcome])
+    if not rows:
+        return blocks + [("p", "No experiment controller is shipped yet.")]
+    blocks.append(("p", "Each experiment's controller simulated 20 s on its model (the weakness models scale F0 of "
+                   "both legs' MTUs of that type; the continuation stages use the default walker with a scenario "
+                   "`strength:`); measures over stance after the 5 s transient, both legs: knee flexion = 180° − the "
+                   "GH2010 inner knee angle; the knee muscle moment is the knee MTUs' net moment on the inner angle (N·m, extension +)."))
+    blocks.append(("table", ["experiment", "status", "speed (m/s)", "min stance knee flexion (deg)",
+                             "max stance knee flexion (deg)", "stance knee muscle moment (N·m)", "paper's outcome"], rows))
+    return blocks
+
+
 def main():
     out = sys.argv[1]
     valid = [a[2:].split("|") for a in sys.argv[2:] if a.startswith("V:")]
     skipped = [a[2:] for a in sys.argv[2:] if a.startswith("S:")]
     push_dirs = [a[2:] for a in sys.argv[2:] if a.startswith("P:")]
+    exps = [a[2:].split("|") for a in sys.argv[2:] if a.startswith("E:")]
     ref = references()
     f2 = lambda x: "%.2f" % float(x)
     blocks = [("h1", "Table 1, regenerated"),
@@ -284,6 +336,7 @@ def main():
                               "integrator failures"], push_rows)]
     else:
         blocks.append(("p", "Not run this time (`TABLE1_PUSH_TRIALS=0`, or no row walked): see `tools/push_trials.py`."))
+    blocks += experiments_block(out, exps, [v for v in valid if v[0] == "nwalk"])
     blocks += [("h2", "Not in the table"), ("ul", skipped or ["(none)"]),
                ("p", "Per-run reports (HTML with plots when a display is available): `%s/<row>_report/`." % out)]
     open(MD, "w").write(render_md(blocks))
