@@ -1,11 +1,12 @@
-# HAM weak (Wang et al. 2012 §6): 1.25 m/s on gh2010_walker_weak_ham.yaml (F0 x 0.25), from nwalk. The paper
+# HAM weak (Wang et al. 2012 §6), continuation stage 3 of 3: 1.25 m/s on gh2010_walker_weak_ham.yaml (F0 x 0.25),
+# from stage 2 (weak_ham_0.35_1.25.yaml: HAM at 35 %; nwalk itself falls at 1.1 s on the weak model). The paper
 # reports knee hyperextension (minimum knee flexion 2 deg vs 9 deg in nwalk).
 # Run: bioloco optimize models/scenarios/weak_ham_1.25.yaml --out results/opt_weak_ham_1.25 --threads 2
 # Objective: docs/optimizer.md.
 format: bioloco-scenario/1
 name: weak_ham_1.25
 model: ../gh2010_walker_weak_ham.yaml
-controller: ../controllers/walk_1.25_default.yaml
+controller: ../controllers/weak_ham_0.35_1.25.yaml
 
 simulation:
   duration_s: 12
@@ -29,7 +30,7 @@ objective:
 
 cmaes:
   population_size: 16
-  max_generations: 150
+  max_generations: 40
   seed: 1
   sigma: 0.4
   bounds: piecewise_quadratic
