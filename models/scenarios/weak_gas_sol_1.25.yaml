@@ -1,12 +1,13 @@
-# GAS & SOL weak (Wang et al. 2012 §6): 1.25 m/s on gh2010_walker_weak_gas_sol.yaml (F0 x 0.25), from nwalk
-# (which falls at 2.14 s on it: bioloco simulate models/gh2010_walker_weak_gas_sol.yaml --controller
-# models/controllers/walk_1.25_default.yaml --duration 5). The paper reports a mild crouch.
+# GAS & SOL weak (Wang et al. 2012 §6), continuation stage 2 of 2: 1.25 m/s on gh2010_walker_weak_gas_sol.yaml
+# (F0 x 0.25), from stage 1 (weak_gas_sol_0.5_1.25.yaml, 50 %; nwalk itself falls at 2.14 s on the weak model:
+# bioloco simulate models/gh2010_walker_weak_gas_sol.yaml --controller models/controllers/walk_1.25_default.yaml
+# --duration 5). The paper reports a mild crouch.
 # Run: bioloco optimize models/scenarios/weak_gas_sol_1.25.yaml --out results/opt_weak_gas_sol_1.25 --threads 2
 # Objective: docs/optimizer.md.
 format: bioloco-scenario/1
 name: weak_gas_sol_1.25
 model: ../gh2010_walker_weak_gas_sol.yaml
-controller: ../controllers/walk_1.25_default.yaml
+controller: ../controllers/weak_gas_sol_0.5_1.25.yaml
 
 simulation:
   duration_s: 12
@@ -30,7 +31,7 @@ objective:
 
 cmaes:
   population_size: 16
-  max_generations: 150
+  max_generations: 40
   seed: 1
   sigma: 0.4
   bounds: piecewise_quadratic

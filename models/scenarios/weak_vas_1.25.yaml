@@ -1,11 +1,12 @@
-# VAS weak (Wang et al. 2012 §6): 1.25 m/s on gh2010_walker_weak_vas.yaml (F0 x 0.1), from nwalk. The paper
-# reports a quadriceps-avoidance gait.
+# VAS weak (Wang et al. 2012 §6), continuation stage 2 of 2: 1.25 m/s on gh2010_walker_weak_vas.yaml (F0 x 0.1),
+# from stage 1 (weak_vas_0.4_1.25.yaml, 40 %; nwalk itself falls at 0.35 s on the weak model). The paper reports a
+# quadriceps-avoidance gait.
 # Run: bioloco optimize models/scenarios/weak_vas_1.25.yaml --out results/opt_weak_vas_1.25 --threads 2
 # Objective: docs/optimizer.md.
 format: bioloco-scenario/1
 name: weak_vas_1.25
 model: ../gh2010_walker_weak_vas.yaml
-controller: ../controllers/walk_1.25_default.yaml
+controller: ../controllers/weak_vas_0.4_1.25.yaml
 
 simulation:
   duration_s: 12
@@ -29,7 +30,7 @@ objective:
 
 cmaes:
   population_size: 16
-  max_generations: 150
+  max_generations: 40
   seed: 1
   sigma: 0.4
   bounds: piecewise_quadratic
