@@ -659,3 +659,20 @@ TEST(ControllerOptimizer, ScenarioStrengthScalesTheModelsMuscles) {
 
 }  // namespace
 }  // namespace bioloco
+
+namespace bioloco {
+namespace {
+
+// Every shipped scenario loads: its model, initial controller, components and free parameters exist and fit.
+TEST(ShippedScenarios, EveryScenarioUnderModelsScenariosLoads) {
+  int n = 0;
+  for (const auto& e : std::filesystem::directory_iterator(src("models/scenarios"))) {
+    if (e.path().extension() != ".yaml") continue;
+    EXPECT_NO_THROW(loadOptimizationScenario(e.path().string())) << e.path();
+    ++n;
+  }
+  EXPECT_GE(n, 17);
+}
+
+}  // namespace
+}  // namespace bioloco
