@@ -180,7 +180,23 @@ def knee_measures(run_dir):
     out["min_stance_knee_flexion_deg"] = min(flex) if flex else float("nan")
     out["max_stance_knee_flexion_deg"] = max(flex) if flex else float("nan")
     out["stance_knee_muscle_torque_range_Nm"] = (min(ext), max(ext)) if ext else (float("nan"), float("nan"))
+    # Ankle: the peak stance plantarflexion muscle moment (N m, plantarflexion +) and its fastest rise (N m/s,
+    # finite differences of the recorded samples), for the ablation's "ankle torque that builds too fast".
+    peak, rise = [], []
+    for leg in "rl":
+        col = "ankle_%s_muscle_torque_Nm" % leg
+        if rows and col in rows[0]:
+            for a, b in zip(rows, rows[1:]):
+                if a["phase_" + leg] in ("0", "1") and b["phase_" + leg] in ("0", "1"):
+                    dt = float(b["time_s"]) - float(a["time_s"])
+                    if dt > 0:
+                        rise.append((float(b[col]) - float(a[col])) / dt)
+                    peak.append(float(b[col]))
+    out["ankle_peak_Nm"] = max(peak) if peak else float("nan")
+    out["ankle_rise_Nm_per_s"] = max(rise) if rise else float("nan")
     s = summary(os.path.join(run_dir, "summary.yaml"))
+    steps = float(s.get("steps", "0") or 0)
+    out["step_length_m"] = float(s.get("distance_m", "nan")) / steps if steps > 0 else float("nan")
     out["status"] = s.get("status", "?")
     out["speed"] = float(s.get("mean_speed_mps", "nan"))
     out["time"] = float(s.get("simulated_time_s", "nan"))
@@ -196,21 +212,26 @@ def experiments_block(out, exps, nwalk):
         m = knee_measures(os.path.join(out, "nwalk"))
         lo, hi = m["stance_knee_muscle_torque_range_Nm"]
         rows.append(["nwalk (reference)", "ok", "%.3f" % m["speed"], "%.1f" % m["min_stance_knee_flexion_deg"],
-                     "%.1f" % m["max_stance_knee_flexion_deg"], "%.0f .. %.0f" % (lo, hi), "paper: 9 deg minimum knee flexion"])
+                     "%.1f" % m["max_stance_knee_flexion_deg"], "%.0f .. %.0f" % (lo, hi), "%.0f" % m["ankle_peak_Nm"],
+                     "%.0f" % m["ankle_rise_Nm_per_s"], "%.3f" % m["step_length_m"], "paper: 9 deg minimum knee flexion"])
     for name, run_dir, outcome in exps:
         m = knee_measures(run_dir)
         lo, hi = m["stance_knee_muscle_torque_range_Nm"]
         status = m["status"] if m["status"] == "ok" else "%s at %.1f s" % (m["status"], m["time"])
         rows.append([name, status, "%.3f" % m["speed"], "%.1f" % m["min_stance_knee_flexion_deg"],
-                     "%.1f" % m["max_stance_knee_flexion_deg"], "%.0f .. %.0f" % (lo, hi), outcome])
+                     "%.1f" % m["max_stance_knee_flexion_deg"], "%.0f .. %.0f" % (lo, hi), "%.0f" % m["ankle_peak_Nm"],
+                     "%.0f" % m["ankle_rise_Nm_per_s"], "%.3f" % m["step_length_m"], outcome])
     if not rows:
         return blocks + [("p", "No experiment controller is shipped yet.")]
     blocks.append(("p", "Each experiment's controller simulated 20 s on its model (the weakness models scale F0 of "
                    "both legs' MTUs of that type; the continuation stages use the default walker with a scenario "
                    "`strength:`); measures over stance after the 5 s transient, both legs: knee flexion = 180° − the "
-                   "GH2010 inner knee angle; the knee muscle moment is the knee MTUs' net moment on the inner angle (N·m, extension +)."))
+                   "GH2010 inner knee angle; the knee muscle moment is the knee MTUs' net moment on the inner angle (N·m, extension +); "
+                   "the ankle's the same (plantarflexion +), its rise from 10 ms samples; step length = distance / steps."))
     blocks.append(("table", ["experiment", "status", "speed (m/s)", "min stance knee flexion (deg)",
-                             "max stance knee flexion (deg)", "stance knee muscle moment (N·m)", "paper's outcome"], rows))
+                             "max stance knee flexion (deg)", "stance knee muscle moment (N·m)",
+                             "peak stance ankle muscle moment (N·m)", "its fastest rise (N·m/s)", "step length (m)",
+                             "paper's outcome"], rows))
     return blocks
 
 
