@@ -10,6 +10,7 @@
 
 #include <sys/wait.h>
 
+#include "../support/TestFiles.h"
 #include "bioloco/io/CsvTable.h"
 #include "bioloco/io/InputError.h"
 #include "bioloco/analysis/HumanReference.h"
@@ -246,28 +247,14 @@ TEST(ValidationReport, BatchListsResultsThatCannotBeScored) {
   EXPECT_THROW(validateResult(dirs[0], o), InputError);
 }
 
-/** Replaces cell `column` of line `line` (1-based; the header is line 1) of a CSV file. */
-void setCell(const fs::path& path, int line, std::size_t column, const std::string& value) {
-  std::ifstream in(path);
-  std::string text, l;
-  for (int n = 1; std::getline(in, l); ++n) {
-    if (n == line) {
-      std::size_t start = 0;
-      for (std::size_t c = 0; c < column; ++c) start = l.find(',', start) + 1;
-      const std::size_t end = l.find(',', start);
-      l.replace(start, end == std::string::npos ? std::string::npos : end - start, value);
-    }
-    text += l + "\n";
-  }
-  std::ofstream(path) << text;
-}
+using test::setCell;
 
 TEST(ValidationReport, RefusesANonFiniteTimeSeriesValueNamingFileLineAndColumn) {
   ValidationOptions o;
   o.plots = false;
   const fs::path base = freshSyntheticResult("bioloco_validate_nan", &o);
   const fs::path series = base / "synth" / "timeseries.csv";
-  setCell(series, 302, 2, "nan");  // knee_flexion_r_deg at t = 3.00 s, inside a scored cycle
+  setCell(series.string(), 302, 2, "nan");  // knee_flexion_r_deg at t = 3.00 s, inside a scored cycle
   const std::string expected = series.string() + ":302: column 'knee_flexion_r_deg': non-finite value nan";
   try {
     validateResult((base / "synth").string(), o);

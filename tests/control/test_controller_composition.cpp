@@ -18,12 +18,7 @@ namespace bioloco {
 namespace {
 
 std::string src(const std::string& rel) { return test::sourcePath(rel); }
-
-std::string writeFile(const std::string& dir, const std::string& name, const std::string& text) {
-  const std::string path = dir + "/" + name;
-  std::ofstream(path) << text;
-  return path;
-}
+using test::writeFile;
 
 std::string expectInputError(const std::string& model, const std::string& controller) {
   try {

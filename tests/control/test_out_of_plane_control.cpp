@@ -20,12 +20,7 @@ namespace bioloco {
 namespace {
 
 std::string src(const std::string& rel) { return test::sourcePath(rel); }
-
-std::string writeFile(const std::string& dir, const std::string& name, const std::string& text) {
-  const std::string path = dir + "/" + name;
-  std::ofstream(path) << text;
-  return path;
-}
+using test::writeFile;
 
 SimTK::Vec3 ankleCentre(const GaitSimulation& sim, const SimTK::State& s, const std::string& coordinate) {
   const SimTK::MobilizedBody& b =

@@ -41,21 +41,7 @@ void writeResult(const std::string& dir) {
                                                 src("models/controllers/walk_1.25_default.yaml"), o));
 }
 
-/** Replaces cell (line, column) of a CSV file (lines 1-based, the header is line 1). */
-void setCell(const std::string& path, int line, std::size_t column, const std::string& value) {
-  std::ifstream in(path);
-  std::string text, l;
-  for (int n = 1; std::getline(in, l); ++n) {
-    if (n == line) {
-      std::size_t start = 0;
-      for (std::size_t c = 0; c < column; ++c) start = l.find(',', start) + 1;
-      const std::size_t end = l.find(',', start);
-      l.replace(start, end == std::string::npos ? std::string::npos : end - start, value);
-    }
-    text += l + "\n";
-  }
-  std::ofstream(path) << text;
-}
+using test::setCell;
 
 class ExportNonFinite : public ::testing::Test {
  protected:

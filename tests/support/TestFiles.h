@@ -1,5 +1,6 @@
 #pragma once
-// File helpers shared by the tests: paths in the source tree, reading a file, a fresh output folder.
+// File helpers shared by the tests: paths in the source tree, reading and writing files, a fresh output folder,
+// editing a CSV cell.
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -16,6 +17,29 @@ inline std::string readFile(const std::string& path) {
   std::stringstream ss;
   ss << f.rdbuf();
   return ss.str();
+}
+
+/** Writes `text` to DIR/NAME and returns that path. */
+inline std::string writeFile(const std::string& dir, const std::string& name, const std::string& text) {
+  const std::string path = dir + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+/** Replaces cell `column` (0-based) of line `line` (1-based; the header is line 1) of a CSV file. */
+inline void setCell(const std::string& path, int line, std::size_t column, const std::string& value) {
+  std::ifstream in(path);
+  std::string text, l;
+  for (int n = 1; std::getline(in, l); ++n) {
+    if (n == line) {
+      std::size_t start = 0;
+      for (std::size_t c = 0; c < column; ++c) start = l.find(',', start) + 1;
+      const std::size_t end = l.find(',', start);
+      l.replace(start, end == std::string::npos ? std::string::npos : end - start, value);
+    }
+    text += l + "\n";
+  }
+  std::ofstream(path) << text;
 }
 
 /** build/test_output/NAME, emptied and created. */
