@@ -25,19 +25,12 @@ SD. Without matplotlib (python3 or .venv/bin/python) the figure is not regenerat
 """
 import base64, csv, datetime, html, io, os, re, statistics, sys
 
+from push_trials import summary  # summary.yaml as a flat map (same folder)
+
 TRANSIENT_S = 5.0
 REF = "validation/data/spatiotemporal_reference.csv"
 FIG = "docs/figures/table1_cot.png"
 MD, HTML = "docs/table1.md", "docs/table1.html"
-
-
-def summary(path):
-    d = {}
-    for line in open(path):
-        if ":" in line and not line.startswith("#"):
-            k, v = line.split(":", 1)
-            d[k.strip()] = v.strip().strip('"')
-    return d
 
 
 def references():
