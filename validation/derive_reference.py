@@ -8,16 +8,17 @@ One format for every file: 101 rows (0..100 % of the gait cycle, right foot stri
   ankle_dorsiflexion_deg_mean, ankle_dorsiflexion_deg_sd,
   hip_extension_moment_Nm_per_kg_mean, _sd, knee_extension_moment_Nm_per_kg_mean, _sd,
   ankle_plantarflexion_moment_Nm_per_kg_mean, _sd
-Signs (as in shared/data/human_gait/README.md): hip flexion +, knee flexion +, ankle dorsiflexion + (deg); net
+Signs (as in the published tables; validation/data/README.md): hip flexion +, knee flexion +, ankle dorsiflexion + (deg); net
 internal moments per body mass (N m/kg) with hip extensor +, knee extensor +, ankle plantarflexor +.
 The source files already use these signs, so values are copied unchanged (no resampling: the sources are 101
 points at 0..100 %).
 
 Walking: Bovi et al. 2011 adult group (bovi2011_sagittal_mean_sd.csv) at its measured conditions, and the
-shared folder's linear interpolation in speed to 1.0/1.25/1.5/1.75 m/s (the Wang 2012 Table 1 speeds).
+data folder's linear interpolation in speed to 1.0/1.25/1.5/1.75 m/s (the Wang 2012 Table 1 speeds).
 Running: Hamner & Delp 2013, group mean and between-subject SD of 10 subjects at 2/3/4/5 m/s.
 
-Usage: .venv/bin/python validation/derive_reference.py [--shared ../shared/data/human_gait] [--out validation/data]
+Usage: .venv/bin/python validation/derive_reference.py --shared DIR [--out validation/data]
+  DIR holds the published tables (bovi2011_multispeed_walking/, hamner2013_running/; validation/data/README.md).
 Needs numpy only for the checks (csv module for the rest).
 """
 import argparse, csv, os
@@ -75,7 +76,8 @@ def write(path, curves):
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("--shared", default=os.path.join(HERE, "..", "..", "shared", "data", "human_gait"))
+    ap.add_argument("--shared", required=True,
+                    help="folder with the published tables (bovi2011_multispeed_walking/, hamner2013_running/)")
     ap.add_argument("--out", default=os.path.join(HERE, "data"))
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)

@@ -3,7 +3,7 @@
 stride time, cadence, stride and step length and stance (toe-off) % of the gait cycle, each mean +- SD, for
 walking at 1.0 / 1.25 / 1.5 / 1.75 m/s and running at 2 / 3 / 4 / 5 m/s (the speeds of Wang et al. 2012, Table 1).
 
-Sources (published; local copies of their tables are read from --shared, the shared human_gait data folder):
+Sources (published; local copies of their tables are read from the folder given with --shared):
   Walking: Bovi G, Rabuffetti M, Mazzoleni P, Ferrarin M (2011). A multiple-task gait analysis approach:
     kinematic, kinetic and EMG reference data for healthy young and adult subjects. Gait & Posture 33(1):6-13.
     doi:10.1016/j.gaitpost.2010.08.009 (supplement mmc3, "Parameters" sheet), adult group, overground.
@@ -34,14 +34,13 @@ Output: CSV with header comments (#), columns speed_mps, gait, source, quantity,
 
 Usage (re-runnable; csv module only):
   python3 validation/derive_spatiotemporal.py --shared DIR [--out validation/data/spatiotemporal_reference.csv]
-  DIR is the shared human_gait data folder (the one holding bovi2011_multispeed_walking/ and hamner2013_running/);
-  the default is ../shared/data/human_gait relative to the repository.
+  DIR is the folder holding the published tables, bovi2011_multispeed_walking/ and hamner2013_running/
+  (validation/data/README.md: origin and processing).
 """
 import argparse, csv, os, statistics
 from collections import defaultdict
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-REPO = os.path.dirname(HERE)
 WALK_SPEEDS = [1.0, 1.25, 1.5, 1.75]
 BOVI_CONDITIONS = ["XS", "S", "M", "L"]        # speed-controlled adult conditions, slowest first
 BOVI_PARAMS = {  # Bovi parameter name -> our quantity
@@ -114,8 +113,8 @@ def hamner(shared):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--shared", default=os.path.join(REPO, "..", "shared", "data", "human_gait"),
-                    help="the shared human_gait data folder (default: ../shared/data/human_gait)")
+    ap.add_argument("--shared", required=True,
+                    help="folder with the published tables (bovi2011_multispeed_walking/, hamner2013_running/)")
     ap.add_argument("--out", default=os.path.join(HERE, "data", "spatiotemporal_reference.csv"))
     a = ap.parse_args()
     rows = bovi(a.shared) + hamner(a.shared)
