@@ -27,6 +27,10 @@ std::vector<std::string> ControllerComponentList::names() const {
   return out;
 }
 
+ControllerComponentList::Entry& ControllerComponentList::entry(const std::string& component) {
+  return const_cast<Entry&>(static_cast<const ControllerComponentList&>(*this).entry(component));
+}
+
 const ControllerComponentList::Entry& ControllerComponentList::entry(const std::string& component) const {
   std::string known;
   for (const Entry& e : entries_) {
@@ -45,7 +49,7 @@ double ControllerComponentList::get(const std::string& component, const std::str
 }
 
 void ControllerComponentList::set(const std::string& component, const std::string& path, double value) {
-  Entry& e = const_cast<Entry&>(entry(component));
+  Entry& e = entry(component);
   YamlNode n = YamlNode::loadString(e.yaml, e.source);
   n.setScalarAtPath(path, value);
   e.yaml = n.dump();

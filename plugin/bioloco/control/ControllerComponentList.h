@@ -52,6 +52,7 @@ class ControllerComponentList {
     bool modified = false;
   };
   const Entry& entry(const std::string& component) const;
+  Entry& entry(const std::string& component);
   std::vector<Entry> entries_;
 };
 

@@ -156,6 +156,9 @@ JointPdServo::JointPdServo(MusculoskeletalModel& model, const JointPdServoParame
     stanceAnkleStations_.push_back(ankleStation);
   }
   if (needsCom_) com_ = MassCenter(model.getMatter());
+  for (std::size_t i = 0; i < swingMeasures_.size(); ++i)
+    needsHeading_ = needsHeading_ || swingMeasures_[i].heading || stanceMeasures_[i].heading;
+  needsHeading_ = (needsHeading_ || needsCom_) && heading_.turnsWithBody();
   AnonymousForceHandle(model.updForces(), new Impl(model.getMatter(), *this));
 }
 
@@ -197,9 +200,11 @@ std::vector<ComponentParameter> JointPdServo::parameterTable() const {
 }
 
 JointPdServo::Context JointPdServo::context(const SimTK::State& s) const {
-  Context c;
-  c.forward = heading_.forward(*matter_, s);
-  c.R_GH = heading_.rotation(*matter_, s);
+  Context c;  // ground axes unless a servo measures in the heading frame or balances
+  if (needsHeading_) {
+    c.forward = heading_.forward(*matter_, s);
+    c.R_GH = heading_.rotation(*matter_, s);
+  }
   if (needsCom_) {
     c.com = com_.location(s);
     c.com_velocity = com_.velocity(s);

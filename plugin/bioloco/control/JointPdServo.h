@@ -157,6 +157,7 @@ class JointPdServo : public ControllerComponent {
   std::vector<SimTK::Vec3> stanceAnkleStations_;
   HeadingFrame heading_;
   bool needsCom_ = false;
+  bool needsHeading_ = false;  // a servo measures in, or balances along, a heading frame that turns with a body
   MassCenter com_;
   const GaitPhaseSource* phases_ = nullptr;
 };
