@@ -173,6 +173,46 @@ TEST(JointPdServoSwingBalance, TheStanceMeasureIsThePelvisWhileTheLegIsInStance)
   EXPECT_EQ(stanceLegs, 2);  // standing: both in stance (swing is checked without a state machine above)
 }
 
+// `stance: local: true`: a servo that aims a body in swing (here the swing thigh's heading) measures its own
+// coordinate while its leg is in stance — the transverse hips of humanoid3d_walk_posture_stage2.yaml.
+TEST(JointPdServoStanceMeasure, LocalInStanceMeasuresTheCoordinate) {
+  const std::string dir = test::freshOutputDir("stance_local");
+  const std::string walk = src("models/controllers/walk_1.25_default.yaml");
+  const GaitSimulation sim(src("models/humanoid3d.yaml"), writeFile(dir, "m.yaml",
+      "format: bioloco-composition/1\ncomponents:\n  - {type: reflex, file: " + walk + "}\n  - type: joint_pd\n"
+      "    servos:\n"
+      "      - {coordinate: hip_rotation_r, global: {body: thigh_r, axis: y, sign: 1}, kp_Nm_per_rad: 100,\n"
+      "         kd_Nms_per_rad: 10, target_deg: 0, leg: _r,\n"
+      "         stance: {kp_Nm_per_rad: 200, kd_Nms_per_rad: 20, target_deg: 3, local: true}}\n"
+      "initial_state:\n  pelvis_vx_mps: 0\n  joints_deg: {hip_r: 180, knee_r: 175, ankle_r: 83, hip_l: 180, "
+      "knee_l: 175, ankle_l: 83}\n"));
+  const auto& servo = dynamic_cast<const JointPdServo&>(sim.controllers().component(1));
+  const GaitPhaseSource* phases = sim.controllers().gaitPhases();
+  ASSERT_NE(phases, nullptr);
+  SimTK::State s = sim.makeInitialState();
+  const JointCoordinate& q = sim.model().getCoordinate("hip_rotation_r");
+  q.setAngle(sim.model().getMatter(), s, 0.1);
+  sim.model().getSystem().realize(s, SimTK::Stage::Velocity);
+  ASSERT_TRUE(isStance(phases->phase(s, 0)));  // standing: the right leg is in stance
+  const double w = q.angularVelocity(sim.model().getMatter(), s);
+  EXPECT_NEAR(servo.torque(s, 0), 200 * (3 * kRadPerDeg - 0.1) - 20 * w, 1e-9);
+  EXPECT_NEAR(servo.measured(s, 0), 0.1, 1e-12);
+
+  const std::string both = writeFile(dir, "both.yaml",
+      "format: bioloco-composition/1\ncomponents:\n  - type: joint_pd\n    servos:\n"
+      "      - {coordinate: hip_rotation_r, kp_Nm_per_rad: 1, kd_Nms_per_rad: 1, target_deg: 0, leg: _r,\n"
+      "         stance: {kp_Nm_per_rad: 1, kd_Nms_per_rad: 1, target_deg: 0, local: true,\n"
+      "                  global: {body: pelvis, axis: y}}}\n");
+  try {
+    loadControllerDescription(both);
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("both.yaml:6:"), std::string::npos) << m;
+    EXPECT_NE(m.find("local"), std::string::npos) << m;
+  }
+}
+
 TEST(JointPdServoSwingBalance, BadBalanceEntriesNameTheKey) {
   const std::string dir = test::freshOutputDir("swing_balance_bad");
   const std::string noLeg = writeFile(dir, "noleg.yaml",
@@ -301,8 +341,10 @@ TEST(ReflexControllerHeading, DTildeAndThetaDoNotChangeWhenTheWholeBodyTurns) {
 // Every global servo of the shipped §4.4 posture file has the sign that makes a positive coordinate torque turn its
 // measured body toward a larger measured angle: a body outboard of the joint (swing thigh, foot, trunk, head) turns
 // with the coordinate, the pelvis (inboard of a stance hip) against it.
-TEST(Humanoid3dPosture, EveryGlobalServoPushesItsBodyTowardItsTarget) {
-  const GaitSimulation sim(src("models/humanoid3d.yaml"), src("models/controllers/humanoid3d_walk_posture.yaml"));
+class Humanoid3dPosture : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(Humanoid3dPosture, EveryGlobalServoPushesItsBodyTowardItsTarget) {
+  const GaitSimulation sim(src("models/humanoid3d.yaml"), src(std::string("models/controllers/") + GetParam()));
   const auto& servos = dynamic_cast<const JointPdServo&>(sim.controllers().component(0));
   const SimTK::SimbodyMatterSubsystem& matter = sim.model().getMatter();
   auto angle = [&](const SimTK::State& s, const std::string& body, int axis) {
@@ -333,6 +375,9 @@ TEST(Humanoid3dPosture, EveryGlobalServoPushesItsBodyTowardItsTarget) {
   }
   EXPECT_EQ(checked, 12);
 }
+
+INSTANTIATE_TEST_SUITE_P(ShippedPostureFiles, Humanoid3dPosture,
+                         ::testing::Values("humanoid3d_walk_posture.yaml", "humanoid3d_walk_posture_stage2.yaml"));
 
 }  // namespace
 }  // namespace bioloco

@@ -46,14 +46,18 @@ JointPdServoParameters parseJointPdServoParameters(const YamlNode& entry) {
       if (s.has("leg")) {
         sp.leg = s.getString("leg");
         const YamlNode st = s["stance"];
-        st.expectKeys({"kp_Nm_per_rad", "kd_Nms_per_rad", "target_deg"}, {"global"});
+        st.expectKeys({"kp_Nm_per_rad", "kd_Nms_per_rad", "target_deg"}, {"global", "local"});
         sp.stance_kp = st.getDouble("kp_Nm_per_rad", Range::nonNegative());
         sp.stance_kd = st.getDouble("kd_Nms_per_rad", Range::nonNegative());
         sp.stance_target = st.getDouble("target_deg", Range::closed(-360, 360)) * kRadPerDeg;
+        if (st.has("global") && st.has("local"))
+          throw st["local"].error("give either 'global:' or 'local: true' for the stance measure, not both");
         if (st.has("global")) {
           sp.has_stance_global = true;
           sp.stance_global = parseMeasure(st["global"]);
         }
+        if (st.has("local") && st.getBool("local")) sp.has_stance_global = true;  // the coordinate itself
+
       }
       if (s.has("swing_balance")) {
         const YamlNode b = s["swing_balance"];

@@ -83,7 +83,10 @@ struct PdServoParameters {
   /** `leg:` — the model leg (suffix) whose stance uses the `stance:` gains; empty: one set of gains. */
   std::string leg;
   double stance_kp = 0, stance_kd = 0, stance_target = 0;
-  /** `stance: global:` — what the servo measures in stance; unset (has_stance_global false): `global`. */
+  /** `stance: global:` — what the servo measures in stance; unset (has_stance_global false): `global`.
+   *  `stance: local: true` sets has_stance_global with an empty stance_global: the coordinate itself in stance,
+   *  whatever `global` measures in swing (e.g. a transverse hip that aims the swing thigh in ground but holds the
+   *  stance hip's own angle, so that the pelvis turns with the planted foot). */
   bool has_stance_global = false;
   PdServoMeasure stance_global;
   /** `swing_balance:` SIMBICON feedback on the swing target (rad/m, rad·s/m); off unless has_swing_balance. */
