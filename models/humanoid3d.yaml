@@ -234,10 +234,13 @@ contact:
   # vertically than GH2010's 2-point foot (static penetration BW/(12 x 100 BW/m) = 0.83 mm with all 12 loaded), but
   # its pitch stiffness about the centre of pressure in standing, 1 590 N m/rad, is below the 2D foot's 2 140 N m/rad
   # about the ankle (the spheres are 0.07-0.17 m apart, GH2010's points 0.2 m); a third of it (33 BW/m) made quiet
-  # standing marginal (docs/walker3d.md). The contact modes stay below 600 1/s.
+  # standing marginal (docs/walker3d.md). Horizontally 10x GH2010's per-point stiffness [inferred]: a 3D foot must
+  # also resist yaw, and at BW/0.1 m per sphere its yaw stiffness about the foot's centre (sum of k r^2) was only
+  # ~260 N m/rad (heel pair alone ~9), so the stance foot spun under the transverse hip servos; at BW/0.01 m it is
+  # ~2 600 N m/rad. The contact modes stay below 1 100 1/s, slower than the fastest PD mode (docs/walker3d.md).
   vertical_stiffness_BW_per_m: 100       # k_gy = BW/0.01 m = 68 670 N/m per sphere [gh2010]
   vertical_max_velocity_mps: 3.0         # v_gy,max [numerics] GH2010: 0.03 (as models/gh2010_walker.yaml)
-  horizontal_stiffness_BW_per_m: 10      # k_gx = BW/0.1 m = 6 867 N/m per sphere [gh2010]
+  horizontal_stiffness_BW_per_m: 100     # k_gx = BW/0.01 m = 68 670 N/m per sphere [inferred] (GH2010: BW/0.1 m): see above
   horizontal_max_velocity_mps: 0.3       # v_gx,max [numerics] GH2010: 0.03 (as models/gh2010_walker.yaml)
   stick_friction_coefficient: 0.9        # mu_stick [gh2010]
   slide_friction_coefficient: 0.8        # mu_slide [gh2010]

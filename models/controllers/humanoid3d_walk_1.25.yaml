@@ -3,7 +3,8 @@
 # the legs' reflex controller with the §4.4 out-of-plane, upper-body and arm servos of humanoid3d_walk_posture.yaml
 # at the values the optimizer found (coronal hip and SIMBICON coronal gains, transverse hip, coronal ankle and back
 # stiffnesses, alpha_arm, theta_de; written by bioloco optimize as best_composition.yaml). It does NOT walk yet:
-# it falls at 5.57 s with the step it was optimized with, and at 2.70 s with bioloco simulate's default:
+# it falls at 5.57 s with the step it was optimized with, and at 2.70 s with bioloco simulate's default, on the
+# model of stages 1-2 (horizontal contact 10 BW/m); on today's model (100 BW/m, since stage 3) at 2.05 s:
 #   bioloco simulate models/humanoid3d.yaml --controller models/controllers/humanoid3d_walk_1.25.yaml --duration 10 --out DIR
 #   bioloco simulate ... --fixed-step 0.000833333333333333   (the optimizer's step: 5.57 s)
 format: bioloco-composition/1
