@@ -8,12 +8,15 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 #include <unistd.h>
 
 #include "bioloco/control/ArmSwing.h"
@@ -672,6 +675,108 @@ TEST(ShippedScenarios, EveryScenarioUnderModelsScenariosLoads) {
     ++n;
   }
   EXPECT_GE(n, 17);
+}
+
+}  // namespace
+}  // namespace bioloco
+
+namespace bioloco {
+namespace {
+
+void expectSameRun(const OptimizationResult& a, const OptimizationResult& b) {
+  EXPECT_EQ(a.generations, b.generations);
+  EXPECT_EQ(a.evaluations, b.evaluations);
+  EXPECT_EQ(a.cmaes_state, b.cmaes_state);
+  EXPECT_EQ(a.best_cost, b.best_cost);
+  EXPECT_EQ(a.best_x, b.best_x);
+  EXPECT_EQ(a.best_generation, b.best_generation);
+  ASSERT_EQ(a.history.size(), b.history.size());
+  for (std::size_t i = 0; i < a.history.size(); ++i) {
+    EXPECT_EQ(a.history[i].best_cost, b.history[i].best_cost);
+    EXPECT_EQ(a.history[i].generation_median, b.history[i].generation_median);
+    EXPECT_EQ(a.history[i].sigma, b.history[i].sigma);
+  }
+}
+
+/** A stop requested after `after` evaluations (counted over the run, any thread). */
+struct StopAfter {
+  std::atomic<bool> flag{false};
+  std::atomic<int> evaluations{0};
+  int after = 0;
+  ControllerEvaluation evaluation() {
+    return [this](const Eigen::VectorXd& p, const ControllerSetup& setup) {
+      if (++evaluations > after) flag.store(true);
+      return synthetic(p, setup);
+    };
+  }
+};
+
+TEST(ControllerOptimizer, AStopAfterGenerationOneResumesToTheUninterruptedResult) {
+  const auto full = ControllerOptimizer(testScenario(), quietOptions(tmpDir("stop_full"), 1), synthetic).run();
+  const std::string dir = tmpDir("stop_after_1");
+  std::atomic<bool> stop{false};
+  ControllerOptimizerOptions first = quietOptions(dir, 2);
+  first.stop_requested = &stop;
+  std::vector<std::string> lines;
+  first.log = [&](const std::string& l) {
+    lines.push_back(l);
+    if (l.find("gen 1/") != std::string::npos) stop.store(true);  // as a Ctrl-C right after generation 1
+  };
+  const auto part = ControllerOptimizer(testScenario(), first, synthetic).run();
+  EXPECT_EQ(part.stop_reason, "interrupted");
+  EXPECT_EQ(part.generations, 1);
+  EXPECT_EQ(part.evaluations, 8);
+  EXPECT_NE(lines.back().find("interrupted before generation 2"), std::string::npos) << lines.back();
+  ControllerOptimizerOptions second = quietOptions(dir, 1);
+  second.resume = true;
+  expectSameRun(ControllerOptimizer(testScenario(), second, synthetic).run(), full);
+}
+
+TEST(ControllerOptimizer, AStopDuringAGenerationDiscardsItAndResumesExactly) {
+  const auto full = ControllerOptimizer(testScenario(), quietOptions(tmpDir("stop_mid_full"), 1), synthetic).run();
+  for (const int after : {3, 8 + 5}) {  // during generation 1 (a new run: a generation-0 checkpoint), during 2
+    const std::string dir = tmpDir("stop_mid_" + std::to_string(after));
+    StopAfter stop;
+    stop.after = after;
+    ControllerOptimizerOptions first = quietOptions(dir, 2);
+    first.stop_requested = &stop.flag;
+    const auto part = ControllerOptimizer(testScenario(), first, stop.evaluation()).run();
+    EXPECT_EQ(part.stop_reason, "interrupted");
+    EXPECT_EQ(part.generations, after / 8);  // the generation in progress is not counted
+    EXPECT_EQ(part.evaluations, 8 * (after / 8));
+    const std::string checkpoint = readFile(dir + "/checkpoint.txt");
+    EXPECT_NE(checkpoint.find("\ngeneration " + std::to_string(after / 8) + "\n"), std::string::npos) << checkpoint;
+    EXPECT_EQ(fs::exists(dir + "/best_controller.yaml"), after >= 8);
+    ControllerOptimizerOptions second = quietOptions(dir, 2);
+    second.resume = true;
+    expectSameRun(ControllerOptimizer(testScenario(), second, synthetic).run(), full);
+  }
+}
+
+TEST(ControllerOptimizer, AStopEndsTheRunningSimulationsOfAGeneration) {
+  // Real walker samples of 1000 s each: without the flag reaching the simulations this would take an hour.
+  OptimizationScenario s = parseOptimizationScenario(
+      "format: bioloco-scenario/1\nmodel: ../gh2010_walker.yaml\ncontroller: ../controllers/walk_1.25_default.yaml\n"
+      "simulation: {duration_s: 1000}\nobjective: {target_speed_mps: 1.25}\n"
+      "cmaes: {population_size: 2, max_generations: 1}\nfree:\n  - {name: stance.G_SOL, step: 0.05}\n",
+      "long.yaml", src("models/scenarios"));
+  std::atomic<bool> stop{false};
+  std::vector<std::string> lines;
+  ControllerOptimizerOptions o = quietOptions(tmpDir("stop_real"), 2, &lines);
+  o.stop_requested = &stop;
+  ControllerOptimizer optimizer(s, o);
+  std::thread stopper([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the two samples are running by then
+    stop.store(true);
+  });
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto r = optimizer.run();
+  stopper.join();
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 20.0);
+  EXPECT_EQ(r.stop_reason, "interrupted");
+  EXPECT_EQ(r.generations, 0);
+  ASSERT_FALSE(lines.empty());
+  EXPECT_NE(lines.back().find("interrupted during generation 1"), std::string::npos) << lines.back();
 }
 
 }  // namespace

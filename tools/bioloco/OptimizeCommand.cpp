@@ -4,6 +4,7 @@
 
 #include "CommandLine.h"
 #include "MpiGenerationEvaluator.h"
+#include "StopSignal.h"
 #include "bioloco/optimization/ControllerOptimizer.h"
 
 namespace bioloco::cli {
@@ -22,7 +23,10 @@ const char* kHelp =
     "Under mpirun (Open MPI) the samples of each generation are spread over the ranks (each using --threads\n"
     "threads); rank 0 owns the CMA-ES state and the files, and the result equals a single-process run:\n"
     "  mpirun -np 4 bioloco optimize SCENARIO.yaml --out DIR   (as root add --allow-run-as-root)\n"
-    "Exit status: 0 finished, 1 runtime failure, 2 bad input.\n";
+    "Ctrl-C (SIGINT) or SIGTERM stops the run cleanly: the samples still running end early, their generation is\n"
+    "discarded, DIR/checkpoint.txt holds the last complete generation and --resume continues exactly (the result\n"
+    "equals an uninterrupted run). A second Ctrl-C kills at once.\n"
+    "Exit status: 0 finished, 1 runtime failure, 2 bad input, 130 interrupted (checkpoint written).\n";
 }  // namespace
 
 namespace {
@@ -53,7 +57,9 @@ int runOptimizeMpi(OptimizationScenario scenario, ControllerOptimizerOptions o) 
       withMpi.distribute = mpiDistributor(optimizer, o.threads);
       ControllerOptimizer distributed(optimizer.scenario(), withMpi);
       try {
-        printDone(distributed.run(), o.out_dir);
+        const OptimizationResult r = distributed.run();
+        printDone(r, o.out_dir);
+        if (r.stop_reason == "interrupted") rc = kExitInterrupted;
       } catch (const std::exception& e) {
         std::fprintf(stderr, "bioloco optimize: failed: %s\n", e.what());
         rc = dynamic_cast<const InputError*>(&e) ? 2 : 1;
@@ -84,13 +90,15 @@ int runOptimize(int argc, char** argv) {
   if (cl.has("--max-generations") && o.max_generations < 0) throw InputError("--max-generations must be ≥ 0");
 
   OptimizationScenario scenario = loadOptimizationScenario(cl.positional()[0]);
+  o.stop_requested = installStopSignalHandlers();  // Ctrl-C: finish cleanly with a checkpoint (exit 130)
   if (launchedUnderMpi()) return runOptimizeMpi(std::move(scenario), o);
   std::fprintf(stderr, "[optimize] %s: %zu free parameters, lambda %d, %.2f s per evaluation with %s, %d thread(s)\n",
                scenario.file.c_str(), scenario.free.size(), scenario.population_size, scenario.simulation.duration_s,
                toString(scenario.simulation.integrator).c_str(), o.threads);
   ControllerOptimizer optimizer(std::move(scenario), o);
-  printDone(optimizer.run(), o.out_dir);
-  return 0;
+  const OptimizationResult r = optimizer.run();
+  printDone(r, o.out_dir);
+  return r.stop_reason == "interrupted" ? kExitInterrupted : 0;
 }
 
 }  // namespace bioloco::cli

@@ -2,6 +2,7 @@
 #include <cstdio>
 
 #include "CommandLine.h"
+#include "StopSignal.h"
 #include "bioloco/simulation/GaitResult.h"
 #include "bioloco/core/NumberFormat.h"
 #include "bioloco/io/AtomicFile.h"
@@ -25,7 +26,9 @@ const char* kHelp =
     "  --no-stop-on-fall     keep simulating after a fall\n"
     "Writes DIR/timeseries.csv (one row per sample: COM, coordinates, clinical angles, muscle and limit torques,\n"
     "ground reaction forces, gait phase, per MTU u, a, F, lCE/lopt, vCE, metabolic rate) and, last,\n"
-    "DIR/summary.yaml. Exit status: 0 ran (fallen or not), 1 unstable (NaN or integrator failure), 2 bad input.\n";
+    "DIR/summary.yaml. Ctrl-C (SIGINT) or SIGTERM stops the run at its next record interval and writes the\n"
+    "partial record (summary.yaml status: interrupted); a second Ctrl-C kills at once.\n"
+    "Exit status: 0 ran (fallen or not), 1 unstable (NaN or integrator failure), 2 bad input, 130 interrupted.\n";
 
 }  // namespace
 
@@ -66,6 +69,7 @@ int runSimulate(int argc, char** argv) {
   for (const std::string& f : removeStaleTemporaryFiles(out))  // left by a killed writer
     std::fprintf(stderr, "[simulate] removed a stale temporary file %s\n", f.c_str());
   prepareResultFolder(out);  // a stale summary must not vouch for this run
+  o.stop_requested = installStopSignalHandlers();  // from here on Ctrl-C ends the run with a partial record
   char setting[64];
   if (isFixedStep(o.integrator)) std::snprintf(setting, sizeof setting, "step %.4g s = 1/%.0f s", o.fixed_step_s, 1 / o.fixed_step_s);
   else std::snprintf(setting, sizeof setting, "accuracy %g", o.accuracy);
@@ -80,6 +84,11 @@ int runSimulate(int argc, char** argv) {
                s.status.c_str(), s.simulated_time_s, s.distance_m, s.mean_speed_mps, s.steps,
                s.cost_of_transport_J_per_kg_m, s.real_time_factor, s.wall_time_s, s.reason.empty() ? "" : ": ",
                s.reason.c_str());
+  if (s.status == "interrupted") {
+    std::fprintf(stderr, "[simulate] interrupted by a signal: the partial record of %.2f s is in %s (exit status %d)\n",
+                 s.simulated_time_s, out.c_str(), kExitInterrupted);
+    return kExitInterrupted;
+  }
   return s.status == "unstable" ? 1 : 0;
 }
 

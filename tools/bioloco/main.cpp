@@ -1,4 +1,4 @@
-// bioloco: command-line entry point. Exit status: 0 success, 1 runtime failure, 2 bad input.
+// bioloco: command-line entry point. Exit status: 0 success, 1 runtime failure, 2 bad input, 130 interrupted.
 #include <cstdio>
 #include <cstring>
 #include <exception>
@@ -25,6 +25,13 @@ const bioloco::cli::Command kCommands[] = {
 void usage(FILE* out) {
   std::fprintf(out, "usage: bioloco COMMAND [ARGS]   (bioloco COMMAND --help for details)\n\ncommands:\n");
   for (const auto& c : kCommands) std::fprintf(out, "  %-16s %s\n", c.name, c.summary);
+  std::fprintf(out,
+               "\nexit status (docs/reliability.md):\n"
+               "  0    done (simulate: the run finished, fallen or not)\n"
+               "  1    the run failed (simulate: unstable; optimize: a runtime error)\n"
+               "  2    bad input (a file, a key, a command-line value or a folder that cannot be used)\n"
+               "  130  interrupted by SIGINT (Ctrl-C) or SIGTERM: simulate wrote the partial record\n"
+               "       (status: interrupted), optimize its checkpoint (continue with --resume)\n");
 }
 
 }  // namespace

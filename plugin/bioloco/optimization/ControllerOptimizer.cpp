@@ -312,8 +312,10 @@ ControllerOptimizer::ControllerOptimizer(OptimizationScenario scenario, Controll
   checkReflexControllerFits(*model, scenario_.initial_controller.parameters);  // e.g. a muscle the model lacks
   auto objective = std::make_shared<const GaitObjective>(scenario_.objective, model->totalMass(),
                                                          scenario_.simulation.duration_s);
-  const SimulationOptions sim = scenario_.simulation;
-  const std::vector<SimulationOptions> robust = scenario_.robust_to;
+  SimulationOptions sim = scenario_.simulation;
+  std::vector<SimulationOptions> robust = scenario_.robust_to;
+  sim.stop_requested = options_.stop_requested;  // a stop request ends the running samples early too
+  for (SimulationOptions& o : robust) o.stop_requested = options_.stop_requested;
   const bool componentsFree = std::any_of(scenario_.free.begin(), scenario_.free.end(),
                                           [](const FreeParameter& f) { return isComponentParameter(f.name); });
   const std::vector<ControllerComponentFactory> fixedComponents = scenario_.components.factories();
@@ -792,10 +794,31 @@ OptimizationResult ControllerOptimizer::run() {
                                "Best controller so far of bioloco optimize (written atomically each generation).");
   };
 
+  auto stopRequested = [&] {
+    return options_.stop_requested && options_.stop_requested->load(std::memory_order_relaxed);
+  };
+  // The CMA-ES state before the first ask() of this session.
+  const std::string initialCmaes = es->serialize();
+  // A stop request: checkpoint.txt must be there for --resume. After a complete generation it is; a new run
+  // stopped before its first generation completes writes the initial CMA-ES state (generation 0), never the state
+  // after an ask() whose samples were discarded.
+  auto interrupted = [&](const std::string& when) {
+    if (!fs::exists(checkpointPath)) {  // then cp.generation is 0
+      cp.cmaes = initialCmaes;
+      writeFileAtomically(checkpointPath, writeCheckpoint(cp));
+    }
+    log("[optimize] interrupted " + when + "; " + checkpointPath + " holds generation " +
+        std::to_string(cp.generation) + ", continue with --resume");
+  };
   std::string stop = "max_generations";
   while (cp.generation < maxGenerations) {
     if (es->shouldStop()) {
       stop = toString(es->stopReason());
+      break;
+    }
+    if (stopRequested()) {
+      stop = "interrupted";
+      interrupted("before generation " + std::to_string(cp.generation + 1));
       break;
     }
     const auto genStart = Clock::now();
@@ -808,6 +831,12 @@ OptimizationResult ControllerOptimizer::run() {
       std::vector<int> all(lambda);
       for (int k = 0; k < lambda; ++k) all[k] = k;
       evaluateSamples(xs, all, threads, terms);
+    }
+    if (stopRequested()) {  // some samples may have been cut short: the whole generation is discarded
+      stop = "interrupted";
+      interrupted("during generation " + std::to_string(cp.generation + 1) + " (its " + std::to_string(lambda) +
+                  " samples are discarded)");
+      break;
     }
 
     std::vector<double> costs(lambda);
@@ -875,7 +904,7 @@ OptimizationResult ControllerOptimizer::run() {
   r.best_generation = cp.best_generation;
   r.stop_reason = stop;
   r.history = cp.history;
-  r.cmaes_state = es->serialize();
+  r.cmaes_state = stop == "interrupted" ? cp.cmaes : es->serialize();  // an interrupted run: its checkpoint's
   r.wall_time_s = cp.wall_time_s;
   return r;
 }

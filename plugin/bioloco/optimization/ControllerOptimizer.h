@@ -15,6 +15,7 @@
  * index k, whatever thread ran it, so a run is identical for any thread count; a resumed run continues from the
  * checkpoint's exact CMA-ES state (RNG included) and equals an uninterrupted run bit for bit.
  */
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -119,6 +120,14 @@ struct ControllerOptimizerOptions {
    *  fills terms[k] for every sample xs[k] (normalized points). Unset: local threads. It must give each sample the
    *  result evaluateSample() would, so runs stay identical whatever the distribution. */
   std::function<void(const std::vector<Eigen::VectorXd>& xs, std::vector<GaitObjectiveTerms>& terms)> distribute;
+  /** A stop request from outside (the `bioloco` command's SIGINT/SIGTERM handler, another thread). Read before
+   *  each generation and after its evaluations; the scenario's simulations also read it (SimulationOptions), so a
+   *  generation in progress ends within one check interval of each running sample. A generation during which the
+   *  flag was set is discarded whole (CMA-ES is not told, no file is rewritten): checkpoint.txt stays the one of the
+   *  last complete generation (a new run stopped in its first generation writes one of generation 0), so
+   *  `--resume` repeats the discarded generation from the same CMA-ES state and the run equals an uninterrupted one
+   *  bit for bit. run() then returns with stop_reason "interrupted". Not owned; must outlive run(). */
+  const std::atomic<bool>* stop_requested = nullptr;
 };
 
 /** One generation's record (generations.csv and the checkpoint). */
@@ -140,7 +149,7 @@ struct OptimizationResult {
   Eigen::VectorXd best_parameters;     ///< file units
   GaitObjectiveTerms best_terms;
   int best_generation = 0;
-  std::string stop_reason;             ///< max_generations, or a CMA-ES stop rule
+  std::string stop_reason;             ///< max_generations, a CMA-ES stop rule, or "interrupted" (stop_requested)
   std::vector<GenerationRecord> history;
   std::string cmaes_state;             ///< CmaEs::serialize() at the end (bit-exact comparisons)
   double wall_time_s = 0;

@@ -191,6 +191,13 @@ SimulationSummary GaitSimulation::run(const SimulationOptions& o, CsvTable* ts) 
   EndQuantities lastGood = endQuantities(*model_, integ->getState(), sagittal);
   int failedChunk = 0;  // the chunk in which the run went non-finite or the integrator failed (1-based)
   for (int k = 1; k <= n; ++k) {
+    if (o.stop_requested && o.stop_requested->load(std::memory_order_relaxed)) {
+      const double at = integ->getTime();
+      sum.reason = "interrupted at t = " + std::to_string(at) + " s of " + std::to_string(o.duration_s) +
+                   " s (stop requested)" + (sum.fell ? "; " + sum.reason : "");
+      sum.status = "interrupted";
+      break;
+    }
     const double t = std::min(k * chunk, o.duration_s);
     try {
       stepper.stepTo(t);

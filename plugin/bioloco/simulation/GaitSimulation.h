@@ -44,7 +44,9 @@ class GaitSimulation {
   SimTK::State makeInitialState() const;
   /** Runs; if `timeseries` is given it receives one row per record interval. Never throws for numerical
    *  failure: the summary says unstable (also when a summary number is not finite), and its reason names the
-   *  state entry that went non-finite first and when (a replay after the failure: NonFiniteDiagnosis.h). */
+   *  state entry that went non-finite first and when (a replay after the failure: NonFiniteDiagnosis.h). When
+   *  `options.stop_requested` becomes true the run ends at the next chunk boundary with status `interrupted` (the
+   *  time series and summary then cover the part simulated so far). */
   SimulationSummary run(const SimulationOptions& options, CsvTable* timeseries = nullptr) const;
   /** Columns of the time series (fixed for a model). */
   std::vector<std::string> timeSeriesColumns() const;

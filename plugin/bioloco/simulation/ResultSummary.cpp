@@ -135,7 +135,7 @@ ResultSummary parseSummaryYaml(const std::string& text, const std::string& sourc
   }
   number_of("accuracy", &r.accuracy);
   number_of("fixed_step_s", &r.fixed_step_s);
-  if (y.has("status")) s.status = y.getChoice("status", {"ok", "fell", "unstable"});
+  if (y.has("status")) s.status = y.getChoice("status", {"ok", "fell", "unstable", "interrupted"});
   text_of("reason", &s.reason);
   s.fell = y.getBool("fell", s.fell);
   number_of("fall_time_s", &s.fall_time_s);

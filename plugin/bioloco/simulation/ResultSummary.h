@@ -2,7 +2,8 @@
 /** @file
  * `summary.yaml` of a result folder (GaitResult.h): the run's inputs (model and controller files, integrator
  * settings) and its SimulationSummary, one `key: value` line each, written last by `bioloco simulate` so that
- * its presence means the run finished. Numbers have 10 significant digits; strings are YAML double-quoted.
+ * its presence means the run finished (or, with `status: interrupted`, that it was stopped on request and the
+ * folder holds the complete record of the part simulated). Numbers have 10 significant digits; strings are YAML double-quoted.
  * The keys, in file order: model, controller, integrator, accuracy, fixed_step_s, status, reason, fell,
  * fall_time_s, simulated_time_s, distance_m, mean_speed_mps, steps, stride_time_s, metabolic_energy_J,
  * basal_energy_J, mean_metabolic_rate_W, cost_of_transport_J_per_kg_m, limit_torque_squared_mean_N2m2,

@@ -1,5 +1,7 @@
 #pragma once
 /** @file Options of one gait simulation (Ceres style: one struct in, defaults measured in docs/benchmarks.md). */
+#include <atomic>
+
 #include "bioloco/core/IntegratorKind.h"
 #include "bioloco/model/ModelDescription.h"
 
@@ -27,6 +29,11 @@ struct SimulationOptions {
   double fall_knee_height_m = 0.1;
   /** End the run as soon as it has fallen. */
   bool stop_on_fall = true;
+  /** A stop request from outside the run (e.g. the `bioloco` command's SIGINT/SIGTERM handler, or another
+   *  thread): read (relaxed) before every check/record chunk. Once it is true the run ends at the chunk boundary
+   *  it has reached, with a complete partial record (the time series so far, a summary of the simulated part)
+   *  whose status is `interrupted`. Not owned; must outlive run(). nullptr: never stopped from outside. */
+  const std::atomic<bool>* stop_requested = nullptr;
 };
 
 /** Applies a model file's `simulation:` block (integrator, and accuracy / fixed step if given) to `options`;

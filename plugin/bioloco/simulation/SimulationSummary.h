@@ -5,7 +5,9 @@
 namespace bioloco {
 
 struct SimulationSummary {
-  std::string status = "ok";        ///< ok | fell | unstable (NaN or integrator failure)
+  /** ok | fell | unstable (NaN or integrator failure) | interrupted (SimulationOptions::stop_requested was set:
+   *  the numbers describe the part simulated before the stop; `fell` and `fall_time_s` still say whether it fell). */
+  std::string status = "ok";
   std::string reason;               ///< human-readable cause when not ok
   bool fell = false;
   double fall_time_s = 0;
