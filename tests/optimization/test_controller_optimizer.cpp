@@ -481,8 +481,8 @@ TEST(ControllerOptimizer, RobustToTakesTheWorstIntegratorSetting) {
     EXPECT_NE(std::string(e.what()).find("r.yaml:7:"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("euler"), std::string::npos) << e.what();
   }
-  // Behaviour: the shipped controller walks 0.5 s at 1/1200 s and at 1/2400 s; a 1/50 s step breaks it, and
-  // that run's terms are the sample's.
+  // Behaviour: the shipped controller walks 0.5 s at 1/1200 s and at 1/2400 s; a 1/100 s step (the largest
+  // accepted; the 5 ms hip delay caps it at 1/200 s) breaks it, and that run's terms are the sample's.
   const Eigen::VectorXd x0 = Eigen::VectorXd::Zero(1);
   const ControllerOptimizer plain(parseOptimizationScenario(robustScenario("    []\n"), "r.yaml", base),
                                   quietOptions(tmpDir("robust_plain"), 1));
@@ -491,7 +491,7 @@ TEST(ControllerOptimizer, RobustToTakesTheWorstIntegratorSetting) {
                                 "r.yaml", base),
       quietOptions(tmpDir("robust_fine"), 1));
   const ControllerOptimizer coarse(
-      parseOptimizationScenario(robustScenario("    - {integrator: fixed_see, fixed_step_s: 0.02}\n"), "r.yaml", base),
+      parseOptimizationScenario(robustScenario("    - {integrator: fixed_see, fixed_step_s: 0.01}\n"), "r.yaml", base),
       quietOptions(tmpDir("robust_coarse"), 1));
   const GaitObjectiveTerms a = plain.evaluateSample(x0), b = fine.evaluateSample(x0), c = coarse.evaluateSample(x0);
   EXPECT_EQ(a.status, "ok");

@@ -14,7 +14,7 @@ constexpr int kTermFields = 15;
 
 void pack(const GaitObjectiveTerms& t, double* f) {
   const double status = t.status == "ok" ? 0 : t.status == "fell" ? 1 : t.status == "unstable" ? 2
-                      : t.status == "interrupted" ? 4 : 3;
+                      : t.status == "interrupted" ? 4 : t.status == "over_budget" ? 5 : 3;
   const double v[kTermFields] = {t.speed, t.fall, t.effort, t.cot, t.cost, t.failed ? 1.0 : 0.0, status,
                                  t.mean_speed_mps, t.simulated_time_s, t.J_M_W, t.J_L_N2m2, t.cost_of_transport,
                                  t.upright, t.head, 1.0 /* filled */};
@@ -27,7 +27,7 @@ GaitObjectiveTerms unpack(const double* f) {
   t.failed = f[5] != 0;
   const int status = static_cast<int>(f[6]);
   t.status = status == 0 ? "ok" : status == 1 ? "fell" : status == 2 ? "unstable" : status == 4 ? "interrupted"
-                                                                                         : "exception";
+                                                                        : status == 5 ? "over_budget" : "exception";
   if (t.failed) t.message = "failed on another MPI rank (see that rank's log)";
   t.mean_speed_mps = f[7], t.simulated_time_s = f[8], t.J_M_W = f[9], t.J_L_N2m2 = f[10];
   t.cost_of_transport = f[11];

@@ -28,7 +28,7 @@ void usage(FILE* out) {
   std::fprintf(out,
                "\nexit status (docs/reliability.md):\n"
                "  0    done (simulate: the run finished, fallen or not)\n"
-               "  1    the run failed (simulate: unstable; optimize: a runtime error)\n"
+               "  1    the run failed (simulate: unstable or over its --max-wall-time-s; optimize: a runtime error)\n"
                "  2    bad input (a file, a key, a command-line value or a folder that cannot be used)\n"
                "  130  interrupted by SIGINT (Ctrl-C) or SIGTERM: simulate wrote the partial record\n"
                "       (status: interrupted), optimize its checkpoint (continue with --resume)\n");

@@ -80,6 +80,12 @@ ControllerSetup parse(const YamlNode& root) {
   ControllerSetup s;
   s.parameters.name = root.getString("name", "");
   loadChildren(root, controllerFileKeyTree(), s);
+  std::string key;
+  const std::string delayProblem = neuralDelayProblem(s.parameters, &key);
+  if (!delayProblem.empty()) {
+    const std::string leaf = key.substr(key.find('.') + 1);
+    throw root["delays_s"][leaf].error(delayProblem);
+  }
   return s;
 }
 

@@ -6,6 +6,7 @@
 
 #include "bioloco/control/DelayLine.h"
 #include "bioloco/control/ReflexLaws.h"
+#include "bioloco/io/InputError.h"
 #include "bioloco/core/MassCenter.h"
 
 namespace bioloco {
@@ -40,6 +41,8 @@ class ReflexController::Impl : public SimTK::Force::Custom::Implementation, publ
   Impl(const SimTK::GeneralForceSubsystem& f, const SimTK::SimbodyMatterSubsystem& m, const ReflexControllerWiring& w,
        const ReflexControllerParameters& p)
       : forces_(f), matter_(m), com_(m), w_(w), p_(p) {
+    // Files are checked when loaded; this catches parameters set otherwise (an optimizer sample).
+    if (const std::string problem = neuralDelayProblem(p_); !problem.empty()) throw InputError(problem);
     for (int leg = 0; leg < 2; ++leg) {
       const ReflexLegWiring& L = w_.legs[leg];
       const int n = static_cast<int>(L.mtus.size());

@@ -67,4 +67,13 @@ struct ReflexControllerParameters {
 ReflexControllerParameters loadReflexControllerParameters(const std::string& path);
 ReflexControllerParameters parseReflexControllerParameters(const std::string& yaml_text, const std::string& source);
 
+/** The neural-delay rule (bounded cost): a delay is 0 (none) or at least one tick of the delay lines,
+ *  1/sample_rate_Hz (1/2400 s by default). The integrator's step is capped at the smallest positive delay
+ *  (ReflexController::maxStepSize), so a shorter delay would shrink every step without bound; a delay that is no
+ *  multiple of the tick is realized exactly by linear interpolation between ticks (DelayLine.h). Returns "" when
+ *  `p` follows the rule, else a message for the first delay that does not; `*key` (if given) receives its file
+ *  key, e.g. "delays_s.hip". Checked by the controller loader (with FILE:LINE:COLUMN) and again when a controller
+ *  is built (an optimizer sample, which then fails with that message). */
+std::string neuralDelayProblem(const ReflexControllerParameters& p, std::string* key = nullptr);
+
 }  // namespace bioloco

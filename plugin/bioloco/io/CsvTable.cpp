@@ -8,6 +8,7 @@
 
 #include "bioloco/io/AtomicFile.h"
 #include "bioloco/io/InputError.h"
+#include "bioloco/io/InputFile.h"
 
 namespace bioloco {
 
@@ -98,11 +99,7 @@ void CsvTable::requireFinite() const {
 }
 
 CsvTable CsvTable::read(const std::string& path) {
-  std::ifstream f(path);
-  if (!f) throw InputError(path + ": cannot open file");
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return parse(ss.str(), path);
+  return parse(readInputFile(path, InputFileKind::kCsv), path);
 }
 
 std::size_t CsvTable::column(const std::string& name) const {

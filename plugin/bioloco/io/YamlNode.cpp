@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include "bioloco/io/EditDistance.h"
+#include "bioloco/io/InputFile.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -81,11 +82,7 @@ YamlNode YamlNode::loadString(const std::string& text, const std::string& source
 }
 
 YamlNode YamlNode::loadFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return loadString(ss.str(), path);
+  return loadString(readInputFile(path, InputFileKind::kYaml), path);
 }
 
 bool YamlNode::isMap() const { return impl_->node.IsMap(); }

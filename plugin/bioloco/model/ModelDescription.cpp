@@ -134,8 +134,8 @@ ModelDescription parse(const YamlNode& root, const std::string& base_dir) {
     if (!parseIntegratorKind(sim.getString("integrator"), &h.integrator))
       throw sim["integrator"].error("unknown integrator '" + sim.getString("integrator") + "' (" +
                                     integratorKindNames() + ")");
-    if (sim.has("accuracy")) h.accuracy = sim.getDouble("accuracy", Range::positive());
-    if (sim.has("fixed_step_s")) h.fixed_step_s = sim.getDouble("fixed_step_s", Range::positive());
+    if (sim.has("accuracy")) h.accuracy = sim.getDouble("accuracy", SimulationSettingRanges::accuracy());
+    if (sim.has("fixed_step_s")) h.fixed_step_s = sim.getDouble("fixed_step_s", SimulationSettingRanges::fixed_step_s());
     d.integrator_hint = h;
   }
 

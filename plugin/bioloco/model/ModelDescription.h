@@ -133,6 +133,25 @@ struct JointSpringDescription {
 
 /** The model file's `simulation:` block: the integrator a model needs (e.g. a stiff model: an error-controlled
  *  one). `bioloco simulate` and the optimizer use it when the command line / scenario name no integrator. */
+/** The accepted ranges of the simulation settings, declared once for every place that reads them: a model file's
+ *  `simulation:` block, a scenario's `simulation:` block and `robust_to:` entries, and `bioloco simulate`'s
+ *  options (docs/reliability.md, "Declared ranges"). They bound the cost of one run: at most duration / step
+ *  ≤ 1e6 s / 1e-6 s fixed steps, never an endless loop. */
+struct SimulationSettingRanges {
+  /** Simulated time (s): a millisecond to about 11.6 days. */
+  static Range duration_s() { return Range::closed(1e-3, 1e6); }
+  /** Fixed integrator step (s): 1 µs to 10 ms (the default walker: 1/1200 s; the paper: 1/2400 s). */
+  static Range fixed_step_s() { return Range::closed(1e-6, 0.01); }
+  /** Relative accuracy of the error-controlled integrators. */
+  static Range accuracy() { return Range::closed(1e-12, 1.0); }
+  /** Check interval of a run without recording (s). */
+  static Range check_interval_s() { return Range::closed(1e-4, 1.0); }
+  /** Wall-time budget of one run (s; absent: none). */
+  static Range max_wall_time_s() { return Range::closed(1e-3, 1e7); }
+  /** Budget of attempted integrator steps of one run (absent: none). */
+  static Range max_integrator_steps() { return Range::closed(1, 2e9); }
+};
+
 struct IntegratorHint {
   IntegratorKind integrator = IntegratorKind::FixedSemiExplicitEuler;
   std::optional<double> accuracy;      ///< error-controlled integrators

@@ -16,6 +16,7 @@
 #include "bioloco/control/ReflexControllerWiring.h"
 #include "bioloco/io/AtomicFile.h"
 #include "bioloco/io/FolderLock.h"
+#include "bioloco/io/InputFile.h"
 #include "bioloco/io/TextHash.h"
 #include "bioloco/io/InputError.h"
 #include "bioloco/io/YamlNode.h"
@@ -96,21 +97,30 @@ OptimizationScenario parse(const YamlNode& root, const std::string& base_dir) {
   }
 
   const YamlNode sim = root["simulation"];
-  sim.expectKeys({"duration_s"}, {"integrator", "accuracy", "fixed_step_s", "check_interval_s", "robust_to"});
-  s.simulation.duration_s = sim.getDouble("duration_s", Range::positive());
+  sim.expectKeys({"duration_s"}, {"integrator", "accuracy", "fixed_step_s", "check_interval_s", "robust_to",
+                                   "max_wall_time_s", "max_integrator_steps"});
+  s.simulation.duration_s = sim.getDouble("duration_s", SimulationSettingRanges::duration_s());
   auto integratorSettings = [](const YamlNode& n, SimulationOptions* o) {
     if (n.has("integrator")) {
       const YamlNode in = n["integrator"];
       if (!parseIntegratorKind(in.asString(), &o->integrator))
         throw in.error("unknown integrator '" + in.asString() + "' (" + integratorKindNames() + ")");
     }
-    o->accuracy = n.getDouble("accuracy", o->accuracy, Range::positive());
-    o->fixed_step_s = n.getDouble("fixed_step_s", o->fixed_step_s, Range::positive());
+    o->accuracy = n.getDouble("accuracy", o->accuracy, SimulationSettingRanges::accuracy());
+    o->fixed_step_s = n.getDouble("fixed_step_s", o->fixed_step_s, SimulationSettingRanges::fixed_step_s());
   };
   // No integrator named: the model file's recommendation, if any (as bioloco simulate does).
   if (!sim.has("integrator")) applyIntegratorHint(loadModelDescription(s.model_path), &s.simulation);
   integratorSettings(sim, &s.simulation);
-  s.simulation.check_interval_s = sim.getDouble("check_interval_s", s.simulation.check_interval_s, Range::positive());
+  s.simulation.check_interval_s =
+      sim.getDouble("check_interval_s", s.simulation.check_interval_s, SimulationSettingRanges::check_interval_s());
+  // Budgets of one sample (absent: none). A sample over budget gets the failure cost with the reason. The step
+  // budget is deterministic; the wall-time budget depends on the machine and its load, so a run that hits it is
+  // no longer reproducible bit for bit (docs/optimizer.md).
+  s.simulation.max_wall_time_s = sim.getDouble("max_wall_time_s", 0.0, SimulationSettingRanges::max_wall_time_s());
+  if (sim.has("max_integrator_steps"))
+    s.simulation.max_integrator_steps = static_cast<long long>(
+        sim.getDouble("max_integrator_steps", SimulationSettingRanges::max_integrator_steps()));
   s.simulation.record_interval_s = 0;
   if (sim.has("robust_to")) {
     const YamlNode list = sim["robust_to"];
@@ -159,13 +169,15 @@ OptimizationScenario parse(const YamlNode& root, const std::string& base_dir) {
 
   const YamlNode cm = root["cmaes"];
   cm.expectKeys({}, {"population_size", "max_generations", "seed", "sigma", "bounds"});
-  if (cm.has("population_size")) s.population_size = cm.getInt("population_size", Range::closed(2, 100000));
+  // λ beyond 10000 is no CMA-ES set-up anyone runs (IPOP restarts stop far below it) and costs hours per
+  // generation: refused, with the range in the message.
+  if (cm.has("population_size")) s.population_size = cm.getInt("population_size", Range::closed(2, 10000));
   if (cm.has("max_generations")) {
     s.max_generations = cm.getInt("max_generations", Range::closed(0, 1e9));  // 0: only to resume (run() checks)
     s.max_generations_location = cm["max_generations"].location();
   }
   if (cm.has("seed")) s.seed = static_cast<std::uint64_t>(cm.getInt("seed", Range::closed(0, 2147483647)));
-  s.sigma = cm.getDouble("sigma", s.sigma, Range::positive());
+  s.sigma = cm.getDouble("sigma", s.sigma, {0.0, 1e3, true});  // normalized: 1 = one `step` of each parameter
   if (cm.has("bounds"))
     s.bounds_handling = cm.getChoice("bounds", {"piecewise_quadratic", "reflect"}) == "reflect"
                             ? CmaEsBoundsHandling::kReflect
@@ -388,8 +400,12 @@ CmaEsOptions ControllerOptimizer::cmaesOptions() const {
 namespace {
 
 std::string simulationFingerprint(const SimulationOptions& o) {
-  return toString(o.integrator) + "/" + g17(o.accuracy) + "/" + g17(o.fixed_step_s) + "/" + g17(o.duration_s) + "/" +
-         g17(o.check_interval_s);
+  std::string f = toString(o.integrator) + "/" + g17(o.accuracy) + "/" + g17(o.fixed_step_s) + "/" +
+                  g17(o.duration_s) + "/" + g17(o.check_interval_s);
+  // The budgets change costs; only present when set, so older checkpoints (without budgets) still resume.
+  if (o.max_wall_time_s > 0) f += "/wall" + g17(o.max_wall_time_s);
+  if (o.max_integrator_steps > 0) f += "/steps" + std::to_string(o.max_integrator_steps);
+  return f;
 }
 
 }  // namespace
@@ -518,12 +534,9 @@ std::string verifiedCheckpointText(const std::string& text, const std::string& p
 }
 
 Checkpoint readCheckpoint(const std::string& path) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw InputError(path + ": cannot read the checkpoint (run without --resume to start)");
-  std::ostringstream whole;
-  whole << file.rdbuf();
+  if (!std::ifstream(path)) throw InputError(path + ": cannot read the checkpoint (run without --resume to start)");
   bool hadChecksum = false;
-  std::istringstream in(verifiedCheckpointText(whole.str(), path, &hadChecksum));
+  std::istringstream in(verifiedCheckpointText(readInputFile(path, InputFileKind::kText), path, &hadChecksum));
   auto bad = [&](const std::string& what) { return InputError(path + ": corrupt checkpoint: " + what); };
   std::string line, key;
   std::getline(in, line);

@@ -21,7 +21,7 @@ GaitObjectiveTerms GaitObjective::failure(const std::string& status, const std::
 GaitObjectiveTerms GaitObjective::evaluate(const SimulationSummary& s) const {
   if (s.status == "unstable") return failure(s.status, s.reason.empty() ? "unstable simulation" : s.reason);
   // A run stopped on request says nothing about the controller (the optimizer discards such a generation).
-  if (s.status == "interrupted") return failure(s.status, s.reason);
+  if (s.status == "interrupted" || s.status == "over_budget") return failure(s.status, s.reason);
   GaitObjectiveTerms t;
   t.status = s.status;
   t.mean_speed_mps = s.mean_speed_mps;

@@ -41,8 +41,8 @@
  * by the mean of Σ τ² over the sagittal hip, knee and ankle muscle torques, N²·m²; the paper uses w_M = 5) and
  * `activation` (J_M replaced by the mean of Σ a² over the MTUs; the paper uses w_M = 60000).
  *
- * The return value of evaluate() is the cost to MINIMIZE. A failed evaluation (summary status "unstable" or
- * "interrupted", an exception, or a non-finite term) gets `failure_cost`, a large finite number, so CMA-ES ranks it
+ * The return value of evaluate() is the cost to MINIMIZE. A failed evaluation (summary status "unstable",
+ * "over_budget" or "interrupted", an exception, or a non-finite term) gets `failure_cost`, a large finite number, so CMA-ES ranks it
  * last (an interrupted generation is discarded by the optimizer before CMA-ES sees it).
  */
 #include <string>
@@ -80,7 +80,7 @@ struct GaitObjectiveTerms {
   double speed = 0, fall = 0, effort = 0, cot = 0, upright = 0, head = 0, heading = 0, lateral = 0;
   double cost = 0;                  ///< sum, or failure_cost
   bool failed = false;
-  std::string status;               ///< the summary's status (ok | fell | unstable | interrupted) or "exception"
+  std::string status;               ///< the summary's status (ok | fell | unstable | interrupted | over_budget) or "exception"
   std::string message;              ///< reason of a failure
   double mean_speed_mps = 0, simulated_time_s = 0, J_M_W = 0, J_L_N2m2 = 0, cost_of_transport = 0;
   double J_R_N2m2 = 0;  ///< mean Σ τ² of the joint-servo torques

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "bioloco/control/ReflexControllerComponent.h"
@@ -225,6 +226,27 @@ SimulationSummary GaitSimulation::run(const SimulationOptions& o, CsvTable* ts) 
       sum.status = "fell";
       sum.reason = "fell at t = " + std::to_string(s.getTime()) + " s";
       if (o.stop_on_fall) break;
+    }
+    // Budgets and progress (the clock is read only when one of them needs it).
+    const auto overBudget = [&](const std::string& what) {
+      sum.reason = what + " exceeded at t = " + std::to_string(s.getTime()) + " s of " + std::to_string(o.duration_s) +
+                   " s" + (sum.fell ? "; " + sum.reason : "");
+      sum.status = "over_budget";
+    };
+    if (o.max_integrator_steps > 0 && integ->getNumStepsAttempted() > o.max_integrator_steps) {
+      overBudget("step budget of " + std::to_string(o.max_integrator_steps) + " integrator steps (" +
+                 std::to_string(integ->getNumStepsAttempted()) + " attempted)");
+      break;
+    }
+    if (o.max_wall_time_s > 0 || o.progress) {
+      const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+      if (o.max_wall_time_s > 0 && wall_s > o.max_wall_time_s) {
+        char budget[128];
+        std::snprintf(budget, sizeof budget, "wall-time budget of %g s (%.3f s used)", o.max_wall_time_s, wall_s);
+        overBudget(budget);
+        break;
+      }
+      if (o.progress) o.progress(s.getTime(), wall_s);
     }
   }
   double diagnosisWall_s = 0;  // not part of the run's wall time (its real-time factor describes the simulation)

@@ -20,7 +20,7 @@ std::unique_ptr<SimTK::Integrator> makeIntegrator(const SimulationOptions& o, co
       break;
   }
   if (isFixedStep(o.integrator)) {
-    integ->setFixedStepSize(std::min(o.fixed_step_s, maxStep));
+    integ->setFixedStepSize(fixedStepUsed(o, maxStep));
   } else {
     integ->setAccuracy(o.accuracy);
     integ->setMaximumStepSize(maxStep);

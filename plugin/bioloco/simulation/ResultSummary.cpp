@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "bioloco/io/AtomicFile.h"
+#include "bioloco/io/InputFile.h"
 #include "bioloco/io/InputError.h"
 #include "bioloco/io/YamlNode.h"
 
@@ -135,7 +136,7 @@ ResultSummary parseSummaryYaml(const std::string& text, const std::string& sourc
   }
   number_of("accuracy", &r.accuracy);
   number_of("fixed_step_s", &r.fixed_step_s);
-  if (y.has("status")) s.status = y.getChoice("status", {"ok", "fell", "unstable", "interrupted"});
+  if (y.has("status")) s.status = y.getChoice("status", {"ok", "fell", "unstable", "interrupted", "over_budget"});
   text_of("reason", &s.reason);
   s.fell = y.getBool("fell", s.fell);
   number_of("fall_time_s", &s.fall_time_s);
@@ -158,11 +159,7 @@ ResultSummary parseSummaryYaml(const std::string& text, const std::string& sourc
 }
 
 ResultSummary readSummaryYaml(const std::string& path, const std::vector<std::string>& required) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parseSummaryYaml(ss.str(), path, required);
+  return parseSummaryYaml(readInputFile(path, InputFileKind::kYaml), path, required);
 }
 
 }  // namespace bioloco

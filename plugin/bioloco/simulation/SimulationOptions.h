@@ -1,6 +1,7 @@
 #pragma once
 /** @file Options of one gait simulation (Ceres style: one struct in, defaults measured in docs/benchmarks.md). */
 #include <atomic>
+#include <functional>
 
 #include "bioloco/core/IntegratorKind.h"
 #include "bioloco/model/ModelDescription.h"
@@ -34,7 +35,20 @@ struct SimulationOptions {
    *  it has reached, with a complete partial record (the time series so far, a summary of the simulated part)
    *  whose status is `interrupted`. Not owned; must outlive run(). nullptr: never stopped from outside. */
   const std::atomic<bool>* stop_requested = nullptr;
+  /** Budgets of one run (0: none; ranges: SimulationSettingRanges). Checked after every chunk: a run over its
+   *  wall time (s, the simulation only) or its attempted integrator steps ends there with status `over_budget`
+   *  and a reason naming the budget; the record so far is complete, as for `interrupted`. The step budget is
+   *  deterministic; the wall-time budget depends on the machine. */
+  double max_wall_time_s = 0;
+  long long max_integrator_steps = 0;
+  /** Called after every chunk with the simulated time and the wall time of the run so far (s); `bioloco
+   *  simulate` prints the progress of long runs from it. Empty: not called. */
+  std::function<void(double simulated_s, double wall_s)> progress;
 };
+
+/** The fixed step a fixed-step integrator actually takes (s): `options.fixed_step_s`, capped at the controllers'
+ *  largest tolerated step `max_step_s` (their smallest neural delay; ControllerComposition::maxStepSize). */
+double fixedStepUsed(const SimulationOptions& options, double max_step_s);
 
 /** Applies a model file's `simulation:` block (integrator, and accuracy / fixed step if given) to `options`;
  *  no-op when the model has none. Callers apply it only when the user named no integrator. */

@@ -6,7 +6,8 @@ namespace bioloco {
 
 struct SimulationSummary {
   /** ok | fell | unstable (NaN or integrator failure) | interrupted (SimulationOptions::stop_requested was set:
-   *  the numbers describe the part simulated before the stop; `fell` and `fall_time_s` still say whether it fell). */
+   *  the numbers describe the part simulated before the stop; `fell` and `fall_time_s` still say whether it fell)
+   *  | over_budget (SimulationOptions::max_wall_time_s or max_integrator_steps exceeded; likewise partial). */
   std::string status = "ok";
   std::string reason;               ///< human-readable cause when not ok
   bool fell = false;
