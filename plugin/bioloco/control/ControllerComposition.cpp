@@ -32,7 +32,9 @@ struct Registry {
       entry.expectKeys({"type", "file"});
       fs::path file = entry.getString("file");
       if (file.is_relative()) file = fs::path(baseDir) / file;
-      return reflexFactory(loadReflexControllerParameters(file.lexically_normal().string()));
+      const std::string path = file.lexically_normal().string();
+      if (!fs::is_regular_file(path)) throw entry["file"].error("no such controller file: " + path);
+      return reflexFactory(loadReflexControllerParameters(path));
     };
     parsers["push"] = [](const YamlNode& entry, const std::string&) {
       const BodyPushParameters p = parseBodyPushParameters(entry);
@@ -93,6 +95,7 @@ void visitInclude(const YamlNode& entry, const std::string& baseDir, const Contr
   if (std::find(including.begin(), including.end(), path) != including.end())
     throw entry["file"].error("'" + path + "' includes itself");
   if (including.size() >= 8) throw entry["file"].error("includes nested deeper than 8 files");
+  if (!fs::is_regular_file(path)) throw entry["file"].error("no such composition file: " + path);
   const YamlNode root = YamlNode::loadFile(path);
   root.expectFormat("bioloco-composition/1");
   root.expectKeys({"format", "components"}, {"name", "source", "provenance"});

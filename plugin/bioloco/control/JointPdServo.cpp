@@ -7,7 +7,15 @@
 #include "bioloco/io/InputError.h"
 
 namespace bioloco {
+
 namespace {
+/** The joint servos' declared ranges (docs/reliability.md, "Declared ranges"). */
+const Range kKp_Nm_per_rad = Range::closed(0, 1e5);
+const Range kKd_Nms_per_rad = Range::closed(0, 1e4);
+const Range kMaxTorque_Nm = {0, 1e4, true};
+const Range kKp_N_per_m = Range::closed(0, 1e7);
+const Range kKd_Ns_per_m = Range::closed(0, 1e5);
+const Range kMaxForce_N = {0, 1e6, true};
 
 PdServoMeasure parseMeasure(const YamlNode& g) {
   g.expectKeys({"body", "axis"}, {"sign", "frame"});
@@ -35,11 +43,11 @@ JointPdServoParameters parseJointPdServoParameters(const YamlNode& entry) {
     if (s.has("target_deg")) {  // rotational
       s.expectKeys({"coordinate", "kp_Nm_per_rad", "kd_Nms_per_rad", "target_deg"},
                    {"max_torque_Nm", "global", "leg", "stance", "swing_balance"});
-      sp.kp = s.getDouble("kp_Nm_per_rad", Range::nonNegative());
-      sp.kd = s.getDouble("kd_Nms_per_rad", Range::nonNegative());
+      sp.kp = s.getDouble("kp_Nm_per_rad", kKp_Nm_per_rad);
+      sp.kd = s.getDouble("kd_Nms_per_rad", kKd_Nms_per_rad);
       sp.target = s.getDouble("target_deg", Range::closed(-360, 360)) * kRadPerDeg;
       sp.target_is_angle = true;
-      if (s.has("max_torque_Nm")) sp.max_torque = s.getDouble("max_torque_Nm", Range::positive());
+      if (s.has("max_torque_Nm")) sp.max_torque = s.getDouble("max_torque_Nm", kMaxTorque_Nm);
       if (s.has("global")) sp.global = parseMeasure(s["global"]);
       if (s.has("stance") != s.has("leg"))
         throw s.error(s.has("leg") ? "a servo with 'leg:' needs its 'stance:' gains" : "'stance:' gains need a 'leg:'");
@@ -47,8 +55,8 @@ JointPdServoParameters parseJointPdServoParameters(const YamlNode& entry) {
         sp.leg = s.getString("leg");
         const YamlNode st = s["stance"];
         st.expectKeys({"kp_Nm_per_rad", "kd_Nms_per_rad", "target_deg"}, {"global"});
-        sp.stance_kp = st.getDouble("kp_Nm_per_rad", Range::nonNegative());
-        sp.stance_kd = st.getDouble("kd_Nms_per_rad", Range::nonNegative());
+        sp.stance_kp = st.getDouble("kp_Nm_per_rad", kKp_Nm_per_rad);
+        sp.stance_kd = st.getDouble("kd_Nms_per_rad", kKd_Nms_per_rad);
         sp.stance_target = st.getDouble("target_deg", Range::closed(-360, 360)) * kRadPerDeg;
         if (st.has("global")) {
           sp.has_stance_global = true;
@@ -67,11 +75,11 @@ JointPdServoParameters parseJointPdServoParameters(const YamlNode& entry) {
       }
     } else {  // translational
       s.expectKeys({"coordinate", "kp_N_per_m", "kd_Ns_per_m", "target_m"}, {"max_force_N"});
-      sp.kp = s.getDouble("kp_N_per_m", Range::nonNegative());
-      sp.kd = s.getDouble("kd_Ns_per_m", Range::nonNegative());
+      sp.kp = s.getDouble("kp_N_per_m", kKp_N_per_m);
+      sp.kd = s.getDouble("kd_Ns_per_m", kKd_Ns_per_m);
       sp.target = s.getDouble("target_m", Range::closed(-1e3, 1e3));
       sp.target_is_angle = false;
-      if (s.has("max_force_N")) sp.max_torque = s.getDouble("max_force_N", Range::positive());
+      if (s.has("max_force_N")) sp.max_torque = s.getDouble("max_force_N", kMaxForce_N);
     }
     sp.coordinate = s.getString("coordinate");
     sp.where = s["coordinate"].location() + ": key '" + s["coordinate"].path() + "'";

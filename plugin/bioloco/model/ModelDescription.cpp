@@ -1,14 +1,40 @@
 #include "bioloco/core/Units.h"
 #include "bioloco/model/ModelDescription.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <set>
+
+#include <Eigen/Eigenvalues>
 
 #include "bioloco/io/InputError.h"
 #include "bioloco/io/YamlNode.h"
 
 namespace bioloco {
 namespace {
+
+/** The model schema's declared physical ranges (docs/reliability.md, "Declared ranges"): each key's range is
+ *  declared here once and checked where the key is read, with the usual FILE:LINE:COLUMN: key message naming the
+ *  range. Wide enough for any human or animal walker, narrow enough to catch unit mistakes (g for kg, mm for m). */
+namespace ranges {
+const Range kMass_kg = Range::closed(0.01, 200);                // a body segment
+const Range kPosition_m = Range::closed(-5, 5);                 // frames, COM, stations, contact points
+const Range kInertia_kgm2 = Range::closed(0, 100);              // principal moments about the COM
+const Range kInertiaProduct_kgm2 = Range::closed(-100, 100);
+const Range kGravity_mps2 = Range::closed(-100, 100);           // each component
+const Range kAngle_deg = Range::closed(-360, 360);              // rotations, offsets, limits, targets, poses
+const Range kTranslation_m = Range::closed(-100, 100);          // translational offsets and poses
+const Range kLength_m = Range::closed(1e-4, 5);                 // leg length
+const Range kContactRadius_m = Range::closed(0, 1);
+const Range kStiffness_N_per_m = {0, 1e9, true};
+const Range kStiffness_BW_per_m = {0, 1e6, true};
+const Range kContactVelocity_mps = Range::closed(1e-4, 100);    // max relaxation and stick velocities (dampers)
+const Range kFriction = Range::closed(0, 5);
+const Range kGroundHeight_m = Range::closed(-10, 10);
+const Range kLimitStiffness_Nm_per_deg = {0, 1e5, true};
+const Range kLimitVelocity_deg_per_s = Range::closed(0.01, 1e5);  // the limit's damping: k / this
+const Range kSpringStiffness_Nm_per_rad = {0, 1e7, true};
+}  // namespace ranges
 
 const std::vector<std::string> kMobilizerNames = {"pin", "slider", "universal", "gimbal",
                                                   "ball", "free", "planar", "weld"};
@@ -21,9 +47,9 @@ std::array<double, 3> vec3(const YamlNode& n, Range r = Range::any()) {
 FrameDescription parseFrame(const YamlNode& n) {
   n.expectKeys({}, {"position_m", "rotation_xyz_deg"});
   FrameDescription f;
-  if (n.has("position_m")) f.position_m = vec3(n["position_m"]);
+  if (n.has("position_m")) f.position_m = vec3(n["position_m"], ranges::kPosition_m);
   if (n.has("rotation_xyz_deg")) {
-    const auto r = vec3(n["rotation_xyz_deg"], Range::closed(-360, 360));
+    const auto r = vec3(n["rotation_xyz_deg"], ranges::kAngle_deg);
     for (int i = 0; i < 3; ++i) f.rotation_xyz_rad[i] = r[i] * kRadPerDeg;
   }
   return f;
@@ -39,14 +65,16 @@ BodyDescription parseBody(const YamlNode& n) {
     if (kMobilizerNames[i] == type) b.mobilizer = static_cast<MobilizerType>(i);
   if (n.has("parent_frame")) b.parent_frame = parseFrame(n["parent_frame"]);
   if (n.has("child_frame")) b.child_frame = parseFrame(n["child_frame"]);
-  b.mass_kg = n.getDouble("mass_kg", Range::positive());
-  b.com_m = vec3(n["com_m"]);
+  b.mass_kg = n.getDouble("mass_kg", ranges::kMass_kg);
+  b.com_m = vec3(n["com_m"], ranges::kPosition_m);
   const YamlNode in = n["inertia_kgm2"];
-  const std::vector<double> v = in.asDoubleVector(0);
+  const std::vector<double> v = in.asDoubleVector(0, ranges::kInertiaProduct_kgm2);
   if (v.size() != 3 && v.size() != 6)
     throw in.error("expected [Ixx, Iyy, Izz] or [Ixx, Iyy, Izz, Ixy, Ixz, Iyz] (kg·m², about the COM)");
   for (int i = 0; i < 3; ++i) {
-    if (!(v[i] >= 0)) throw in.error("principal moments must be >= 0");
+    if (!ranges::kInertia_kgm2.contains(v[i]))
+      throw in.error("moment " + std::to_string(v[i]) + " outside the allowed range " +
+                     ranges::kInertia_kgm2.describe() + " kg·m²");
     b.inertia_moments_kgm2[i] = v[i];
     if (v.size() == 6) b.inertia_products_kgm2[i] = v[3 + i];
   }
@@ -54,6 +82,19 @@ BodyDescription parseBody(const YamlNode& n) {
   const double tol = 1e-12 * (m[0] + m[1] + m[2]);
   if (m[0] + m[1] < m[2] - tol || m[0] + m[2] < m[1] - tol || m[1] + m[2] < m[0] - tol)
     throw in.error("moments violate the triangle inequality (Ixx + Iyy >= Izz, ...)");
+  if (v.size() == 6) {
+    // With products, the physical conditions hold for the principal moments (the eigenvalues): the matrix is
+    // positive semi-definite and its eigenvalues satisfy the triangle inequality (a rigid body's inertia).
+    const auto& p = b.inertia_products_kgm2;
+    Eigen::Matrix3d I;
+    I << m[0], p[0], p[1], p[0], m[1], p[2], p[1], p[2], m[2];
+    const Eigen::Vector3d e = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I, Eigen::EigenvaluesOnly).eigenvalues();
+    const double etol = 1e-9 * std::max(1e-12, e.cwiseAbs().maxCoeff());
+    if (e(0) < -etol || e(0) + e(1) < e(2) - etol)
+      throw in.error("the principal moments (eigenvalues " + std::to_string(e(0)) + ", " + std::to_string(e(1)) + ", " +
+                     std::to_string(e(2)) + " kg·m²) are not those of a rigid body: they must be >= 0 and satisfy "
+                     "the triangle inequality; check the products of inertia");
+  }
   return b;
 }
 
@@ -66,10 +107,10 @@ CoordinateDescription parseCoordinate(const YamlNode& n) {
   c.rotational = n.getChoice("type", {"rotational", "translational"}) == "rotational";
   if (c.rotational) {
     if (n.has("offset_m")) throw n["offset_m"].error("a rotational coordinate takes offset_deg");
-    c.offset = n.getDouble("offset_deg", 0.0, Range::closed(-360, 360)) * kRadPerDeg;
+    c.offset = n.getDouble("offset_deg", 0.0, ranges::kAngle_deg) * kRadPerDeg;
   } else {
     if (n.has("offset_deg")) throw n["offset_deg"].error("a translational coordinate takes offset_m");
-    c.offset = n.getDouble("offset_m", 0.0, Range::any());
+    c.offset = n.getDouble("offset_m", 0.0, ranges::kTranslation_m);
   }
   const YamlNode sign = n["sign"];
   c.sign = sign.asDouble();
@@ -83,17 +124,17 @@ ContactModelDescription parseContactModel(const YamlNode& n) {
   const auto stiffness = [&](const std::string& what, std::optional<double>& si, std::optional<double>& bw) {
     const std::string a = what + "_stiffness_N_per_m", b = what + "_stiffness_BW_per_m";
     if (n.has(a) == n.has(b)) throw n.error("give exactly one of '" + a + "' and '" + b + "'");
-    if (n.has(a)) si = n.getDouble(a, Range::positive());
-    else bw = n.getDouble(b, Range::positive());
+    if (n.has(a)) si = n.getDouble(a, ranges::kStiffness_N_per_m);
+    else bw = n.getDouble(b, ranges::kStiffness_BW_per_m);
   };
   stiffness("vertical", c.vertical_stiffness_N_per_m, c.vertical_stiffness_BW_per_m);
   stiffness("horizontal", c.horizontal_stiffness_N_per_m, c.horizontal_stiffness_BW_per_m);
-  c.vertical_max_velocity_mps = n.getDouble("vertical_max_velocity_mps", Range::positive());
-  c.horizontal_max_velocity_mps = n.getDouble("horizontal_max_velocity_mps", Range::positive());
-  c.stick_friction_coefficient = n.getDouble("stick_friction_coefficient", Range::nonNegative());
-  c.slide_friction_coefficient = n.getDouble("slide_friction_coefficient", Range::nonNegative());
-  c.stick_velocity_mps = n.getDouble("stick_velocity_mps", Range::positive());
-  c.ground_height_m = n.getDouble("ground_height_m", 0.0, Range::any());
+  c.vertical_max_velocity_mps = n.getDouble("vertical_max_velocity_mps", ranges::kContactVelocity_mps);
+  c.horizontal_max_velocity_mps = n.getDouble("horizontal_max_velocity_mps", ranges::kContactVelocity_mps);
+  c.stick_friction_coefficient = n.getDouble("stick_friction_coefficient", ranges::kFriction);
+  c.slide_friction_coefficient = n.getDouble("slide_friction_coefficient", ranges::kFriction);
+  c.stick_velocity_mps = n.getDouble("stick_velocity_mps", ranges::kContactVelocity_mps);
+  c.ground_height_m = n.getDouble("ground_height_m", 0.0, ranges::kGroundHeight_m);
   return c;
 }
 
@@ -102,8 +143,8 @@ ContactPointDescription parseContactPoint(const YamlNode& n) {
   ContactPointDescription p;
   p.name = n.getString("name");
   p.body = n.getString("body");
-  p.position_m = vec3(n["position_m"]);
-  p.radius_m = n.getDouble("radius_m", 0.0, Range::nonNegative());
+  p.position_m = vec3(n["position_m"], ranges::kPosition_m);
+  p.radius_m = n.getDouble("radius_m", 0.0, ranges::kContactRadius_m);
   return p;
 }
 
@@ -126,7 +167,7 @@ ModelDescription parse(const YamlNode& root, const std::string& base_dir) {
   ModelDescription d;
   d.name = root.getString("name", "");
   d.source = root.getString("source", "");
-  d.gravity_mps2 = vec3(root["gravity_mps2"]);
+  d.gravity_mps2 = vec3(root["gravity_mps2"], ranges::kGravity_mps2);
   if (root.has("simulation")) {
     const YamlNode sim = root["simulation"];
     sim.expectKeys({"integrator"}, {"accuracy", "fixed_step_s"});
@@ -165,13 +206,13 @@ ModelDescription parse(const YamlNode& root, const std::string& base_dir) {
     gait.theta_base_body = base.getString("body");
     if (gait.theta_base_body != "ground" && !d.findBody(gait.theta_base_body))
       throw base["body"].error("unknown body '" + gait.theta_base_body + "'");
-    gait.theta_base_station_m = vec3(base["station_m"]);
+    gait.theta_base_station_m = vec3(base["station_m"], ranges::kPosition_m);
     if (g.has("heading_body")) {
       gait.heading_body = g.getString("heading_body");
       if (!d.findBody(gait.heading_body)) throw g["heading_body"].error("unknown body '" + gait.heading_body + "'");
     }
-    gait.head_station_m = vec3(g["head_station_m"]);
-    gait.leg_length_m = g.getDouble("leg_length_m", Range::positive());
+    gait.head_station_m = vec3(g["head_station_m"], ranges::kPosition_m);
+    gait.leg_length_m = g.getDouble("leg_length_m", ranges::kLength_m);
     d.gait = gait;
   }
 
@@ -287,8 +328,8 @@ ModelDescription parse(const YamlNode& root, const std::string& base_dir) {
   if (root.has("soft_limits")) {
     const YamlNode sl = root["soft_limits"];
     sl.expectKeys({"stiffness_Nm_per_deg", "max_velocity_deg_per_s", "limits"});
-    const double k = sl.getDouble("stiffness_Nm_per_deg", Range::positive()) / kRadPerDeg;
-    const double w = sl.getDouble("max_velocity_deg_per_s", Range::positive()) * kRadPerDeg;
+    const double k = sl.getDouble("stiffness_Nm_per_deg", ranges::kLimitStiffness_Nm_per_deg) / kRadPerDeg;
+    const double w = sl.getDouble("max_velocity_deg_per_s", ranges::kLimitVelocity_deg_per_s) * kRadPerDeg;
     const YamlNode ls = sequence(sl, "limits");
     for (std::size_t i = 0; i < ls.size(); ++i) {
       const YamlNode l = ls[i];
@@ -298,12 +339,13 @@ ModelDescription parse(const YamlNode& root, const std::string& base_dir) {
       const CoordinateDescription* cd = d.findCoordinate(s.coordinate);
       if (!cd) throw l["coordinate"].error("unknown coordinate '" + s.coordinate + "'");
       if (!cd->rotational) throw l["coordinate"].error("soft limits need a rotational coordinate");
-      if (l.has("lower_deg")) s.lower_rad = l.getDouble("lower_deg", Range::closed(-360, 360)) * kRadPerDeg;
-      if (l.has("upper_deg")) s.upper_rad = l.getDouble("upper_deg", Range::closed(-360, 360)) * kRadPerDeg;
+      if (l.has("lower_deg")) s.lower_rad = l.getDouble("lower_deg", ranges::kAngle_deg) * kRadPerDeg;
+      if (l.has("upper_deg")) s.upper_rad = l.getDouble("upper_deg", ranges::kAngle_deg) * kRadPerDeg;
       if (!s.lower_rad && !s.upper_rad) throw l.error("give lower_deg, upper_deg or both");
       if (s.lower_rad && s.upper_rad && !(*s.lower_rad < *s.upper_rad)) throw l.error("lower_deg must be < upper_deg");
       s.stiffness_Nm_per_rad =
-          l.has("stiffness_Nm_per_deg") ? l.getDouble("stiffness_Nm_per_deg", Range::positive()) / kRadPerDeg : k;
+          l.has("stiffness_Nm_per_deg") ? l.getDouble("stiffness_Nm_per_deg", ranges::kLimitStiffness_Nm_per_deg) / kRadPerDeg
+                                        : k;
       s.max_velocity_rad_per_s = w;
       d.soft_limits.push_back(s);
     }
@@ -320,8 +362,8 @@ ModelDescription parse(const YamlNode& root, const std::string& base_dir) {
       const CoordinateDescription* cd = d.findCoordinate(sp.coordinate);
       if (!cd) throw j["coordinate"].error("unknown coordinate '" + sp.coordinate + "'");
       if (!cd->rotational) throw j["coordinate"].error("a joint spring needs a rotational coordinate");
-      sp.stiffness_Nm_per_rad = j.getDouble("stiffness_Nm_per_rad", Range::positive());
-      sp.target_rad = j.getDouble("target_deg", Range::closed(-360, 360)) * kRadPerDeg;
+      sp.stiffness_Nm_per_rad = j.getDouble("stiffness_Nm_per_rad", ranges::kSpringStiffness_Nm_per_rad);
+      sp.target_rad = j.getDouble("target_deg", ranges::kAngle_deg) * kRadPerDeg;
       d.joint_springs.push_back(sp);
     }
   }
@@ -334,7 +376,8 @@ ModelDescription parse(const YamlNode& root, const std::string& base_dir) {
       const YamlNode v = p[name];
       const CoordinateDescription* cd = d.findCoordinate(name);
       if (!cd) throw v.error("unknown coordinate '" + name + "'");
-      d.default_pose[name] = v.asDouble() * (cd->rotational ? kRadPerDeg : 1.0);
+      d.default_pose[name] =
+          cd->rotational ? v.asDouble(ranges::kAngle_deg) * kRadPerDeg : v.asDouble(ranges::kTranslation_m);
     }
   }
   return d;

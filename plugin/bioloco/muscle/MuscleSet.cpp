@@ -9,6 +9,25 @@
 namespace bioloco {
 namespace {
 
+/** The muscle-set schema's declared physical ranges (docs/reliability.md, "Declared ranges"), each declared here
+ *  once and checked where its key is read. */
+namespace ranges {
+const Range kForce_N = {0, 1e5, true};                 // F0: the strongest human muscles are a few kN
+const Range kFiberLength_m = Range::closed(1e-4, 1);   // lopt
+const Range kTendonLength_m = Range::closed(1e-4, 2);  // lslack
+const Range kMaxVelocity_lopt_per_s = Range::closed(0.1, 100);
+const Range kMomentArm_m = Range::closed(1e-4, 0.5);
+const Range kJointAngle_deg = Range::closed(0, 360);
+const Range kRho = {0, 2, true};                       // pennation / fiber-length factor
+const Range kTimeConstant_s = Range::closed(1e-4, 1);
+const Range kMuscleMass_kg = Range::closed(0, 20);
+const Range kCurveShape = Range::closed(1e-3, 1e3);    // curve shape factors (dimensionless)
+const Range kTendonStrain = Range::closed(1e-3, 1);
+const Range kBasalRate_W_per_kg = Range::closed(0, 100);
+const Range kSpecificTension_Pa = {0, 1e7, true};
+const Range kDensity_kg_per_m3 = Range::closed(100, 1e4);
+}  // namespace ranges
+
 JointAttachment parseJoint(const YamlNode& n) {
   n.expectKeys({"joint", "action", "moment_arm_m", "phi_ref_deg", "rho"}, {"phi_max_deg"});
   JointAttachment j;
@@ -16,11 +35,11 @@ JointAttachment parseJoint(const YamlNode& n) {
   const std::string action =
       n.getChoice("action", {"extension", "plantarflexion", "flexion", "dorsiflexion"});
   j.action_sign = (action == "extension" || action == "plantarflexion") ? +1 : -1;
-  j.moment_arm_m = n.getDouble("moment_arm_m", Range::positive());
-  j.phi_ref_rad = n.getDouble("phi_ref_deg", Range::closed(0, 360)) * kRadPerDeg;
-  j.rho = n.getDouble("rho", Range::positive());
+  j.moment_arm_m = n.getDouble("moment_arm_m", ranges::kMomentArm_m);
+  j.phi_ref_rad = n.getDouble("phi_ref_deg", ranges::kJointAngle_deg) * kRadPerDeg;
+  j.rho = n.getDouble("rho", ranges::kRho);
   j.variable_arm = n.has("phi_max_deg");
-  if (j.variable_arm) j.phi_max_rad = n.getDouble("phi_max_deg", Range::closed(0, 360)) * kRadPerDeg;
+  if (j.variable_arm) j.phi_max_rad = n.getDouble("phi_max_deg", ranges::kJointAngle_deg) * kRadPerDeg;
   return j;
 }
 
@@ -30,13 +49,14 @@ MusculotendonParameters parseMuscle(const std::string& name, const YamlNode& n, 
                {"slow_twitch_fraction", "mass_kg", "activation_time_constant_s"});
   MusculotendonParameters m;
   m.name = name;
-  m.max_isometric_force_N = n.getDouble("max_isometric_force_N", Range::positive());
-  m.optimal_fiber_length_m = n.getDouble("optimal_fiber_length_m", Range::positive());
-  m.tendon_slack_length_m = n.getDouble("tendon_slack_length_m", Range::positive());
-  m.max_contraction_velocity_lopt_per_s = n.getDouble("max_contraction_velocity_lopt_per_s", Range::positive());
+  m.max_isometric_force_N = n.getDouble("max_isometric_force_N", ranges::kForce_N);
+  m.optimal_fiber_length_m = n.getDouble("optimal_fiber_length_m", ranges::kFiberLength_m);
+  m.tendon_slack_length_m = n.getDouble("tendon_slack_length_m", ranges::kTendonLength_m);
+  m.max_contraction_velocity_lopt_per_s =
+      n.getDouble("max_contraction_velocity_lopt_per_s", ranges::kMaxVelocity_lopt_per_s);
   m.slow_twitch_fraction = n.getDouble("slow_twitch_fraction", 0.5, Range::closed(0, 1));
-  m.mass_kg = n.getDouble("mass_kg", 0.0, Range::nonNegative());
-  m.activation_time_constant_s = n.getDouble("activation_time_constant_s", tau, Range::positive());
+  m.mass_kg = n.getDouble("mass_kg", 0.0, ranges::kMuscleMass_kg);
+  m.activation_time_constant_s = n.getDouble("activation_time_constant_s", tau, ranges::kTimeConstant_s);
   m.min_excitation = uMin;
   const YamlNode joints = n["joints"];
   if (!joints.isSequence() || joints.size() == 0) throw joints.error("expected a non-empty list of joints");
@@ -57,9 +77,10 @@ MetabolicEnergyModelOptions parseMetabolics(const YamlNode& n) {
   o.include_negative_work = n.getBool("include_negative_work", o.include_negative_work);
   o.forbid_negative_total_power = n.getBool("forbid_negative_total_power", o.forbid_negative_total_power);
   o.enforce_minimum_heat_rate = n.getBool("enforce_minimum_heat_rate", o.enforce_minimum_heat_rate);
-  o.basal_rate_W_per_kg = n.getDouble("basal_rate_W_per_kg", o.basal_rate_W_per_kg, Range::nonNegative());
-  o.specific_tension_Pa = n.getDouble("specific_tension_Pa", o.specific_tension_Pa, Range::positive());
-  o.muscle_density_kg_per_m3 = n.getDouble("muscle_density_kg_per_m3", o.muscle_density_kg_per_m3, Range::positive());
+  o.basal_rate_W_per_kg = n.getDouble("basal_rate_W_per_kg", o.basal_rate_W_per_kg, ranges::kBasalRate_W_per_kg);
+  o.specific_tension_Pa = n.getDouble("specific_tension_Pa", o.specific_tension_Pa, ranges::kSpecificTension_Pa);
+  o.muscle_density_kg_per_m3 =
+      n.getDouble("muscle_density_kg_per_m3", o.muscle_density_kg_per_m3, ranges::kDensity_kg_per_m3);
   return o;
 }
 
@@ -76,18 +97,18 @@ MuscleSet parse(const YamlNode& root) {
   k.expectKeys({"tendon_reference_strain", "fl_width", "fl_value_at_width", "fv_curvature", "fv_eccentric_force",
                 "fv_eccentric_shape", "fv_inverse_extension_slope"},
                {"fv_denominator_floor"});
-  c.tendon_reference_strain = k.getDouble("tendon_reference_strain", Range::positive());
+  c.tendon_reference_strain = k.getDouble("tendon_reference_strain", ranges::kTendonStrain);
   c.fl_width = k.getDouble("fl_width", {0.0, 1.0, true});
   c.fl_value_at_width = k.getDouble("fl_value_at_width", {0.0, 1.0, true});
-  c.fv_curvature = k.getDouble("fv_curvature", Range::positive());
+  c.fv_curvature = k.getDouble("fv_curvature", ranges::kCurveShape);
   c.fv_eccentric_force = k.getDouble("fv_eccentric_force", {1.0, 10.0, true});
-  c.fv_eccentric_shape = k.getDouble("fv_eccentric_shape", Range::positive());
-  c.fv_inverse_extension_slope = k.getDouble("fv_inverse_extension_slope", Range::positive());
-  c.fv_denominator_floor = k.getDouble("fv_denominator_floor", c.fv_denominator_floor, Range::positive());
+  c.fv_eccentric_shape = k.getDouble("fv_eccentric_shape", ranges::kCurveShape);
+  c.fv_inverse_extension_slope = k.getDouble("fv_inverse_extension_slope", ranges::kCurveShape);
+  c.fv_denominator_floor = k.getDouble("fv_denominator_floor", c.fv_denominator_floor, {0, 1, true});
 
   const YamlNode act = root["activation"];
   act.expectKeys({"time_constant_s", "min_excitation"});
-  const double tau = act.getDouble("time_constant_s", Range::positive());
+  const double tau = act.getDouble("time_constant_s", ranges::kTimeConstant_s);
   const double uMin = act.getDouble("min_excitation", Range::closed(0, 0.5));
 
   if (root.has("metabolics")) set.metabolics = parseMetabolics(root["metabolics"]);

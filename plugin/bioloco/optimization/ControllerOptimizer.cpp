@@ -141,24 +141,27 @@ OptimizationScenario parse(const YamlNode& root, const std::string& base_dir) {
                                        "w_upright", "upright_target_deg", "w_head", "effort_model", "w_heading",
                                        "heading_tolerance_deg", "w_lateral", "lateral_tolerance_m"});
   GaitObjectiveWeights& w = s.objective;
+  // Declared ranges of the objective (docs/reliability.md): weights up to 1e9, a failure cost up to 1e15 (it must
+  // stay far above any sample's cost, and finite).
+  const Range weight = Range::closed(0, 1e9);
   w.target_speed_mps = ob.getDouble("target_speed_mps", Range::closed(-10, 10));
-  w.w_speed = ob.getDouble("w_speed", w.w_speed, Range::nonNegative());
-  w.w_fall = ob.getDouble("w_fall", w.w_fall, Range::nonNegative());
+  w.w_speed = ob.getDouble("w_speed", w.w_speed, weight);
+  w.w_fall = ob.getDouble("w_fall", w.w_fall, weight);
   if (ob.has("w_effort")) {
     const YamlNode we = ob["w_effort"];
-    w.w_effort = we.asString() == "paper" ? -1.0 : we.asDouble(Range::nonNegative());
+    w.w_effort = we.asString() == "paper" ? -1.0 : we.asDouble(weight);
   }
-  w.w_M = ob.getDouble("w_M", w.w_M, Range::nonNegative());
-  w.w_L = ob.getDouble("w_L", w.w_L, Range::nonNegative());
-  w.w_R = ob.getDouble("w_R", w.w_R, Range::nonNegative());
-  w.w_cot = ob.getDouble("w_cot", w.w_cot, Range::nonNegative());
-  w.failure_cost = ob.getDouble("failure_cost", w.failure_cost, Range::positive());
-  w.w_upright = ob.getDouble("w_upright", w.w_upright, Range::nonNegative());
+  w.w_M = ob.getDouble("w_M", w.w_M, weight);
+  w.w_L = ob.getDouble("w_L", w.w_L, weight);
+  w.w_R = ob.getDouble("w_R", w.w_R, weight);
+  w.w_cot = ob.getDouble("w_cot", w.w_cot, weight);
+  w.failure_cost = ob.getDouble("failure_cost", w.failure_cost, {0, 1e15, true});
+  w.w_upright = ob.getDouble("w_upright", w.w_upright, weight);
   w.upright_target_rad = ob.getDouble("upright_target_deg", 0.0, Range::closed(-45, 45)) * kRadPerDeg;
-  w.w_head = ob.getDouble("w_head", w.w_head, Range::nonNegative());
-  w.w_heading = ob.getDouble("w_heading", w.w_heading, Range::nonNegative());
+  w.w_head = ob.getDouble("w_head", w.w_head, weight);
+  w.w_heading = ob.getDouble("w_heading", w.w_heading, weight);
   w.heading_tolerance_rad = ob.getDouble("heading_tolerance_deg", 5.0, Range::closed(0, 90)) * kRadPerDeg;
-  w.w_lateral = ob.getDouble("w_lateral", w.w_lateral, Range::nonNegative());
+  w.w_lateral = ob.getDouble("w_lateral", w.w_lateral, weight);
   w.lateral_tolerance_m = ob.getDouble("lateral_tolerance_m", w.lateral_tolerance_m, Range::closed(0, 100));
   if (ob.has("effort_model")) {
     const std::string m = ob.getChoice("effort_model", {"metabolic", "torque", "activation"});
@@ -200,7 +203,7 @@ OptimizationScenario parse(const YamlNode& root, const std::string& base_dir) {
         if (n == f.name || other.name == f.name) throw e["name"].error("parameter '" + f.name + "' is listed twice");
     for (const auto& other : s.free)
       if (other.name == f.name) throw e["name"].error("parameter '" + f.name + "' is listed twice");
-    f.step = e.getDouble("step", Range::positive());
+    f.step = e.getDouble("step", {0, 1e6, true});  // σ_i in file units
     std::string component, path;
     if (isComponentParameter(f.name, &component, &path)) {
       // A component parameter: its range is checked when a sample's components are made; the scenario bounds it.

@@ -161,7 +161,18 @@ State GaitSimulation::makeInitialState() const {
   // Forward velocity of every body: the root's, with every other mobilizer at rest relative to its parent.
   root.setUToFitLinearVelocity(s, ~R_GF * model_->getForwardAxis() * initial_.pelvis_vx_mps);
   model_->getSystem().realize(s, SimTK::Stage::Position);
-  if (model_->hasContact()) model_->getContact().resetContactState(s);
+  if (model_->hasContact()) {
+    // A standing pose has its mass centre above the ground once its lowest contact point touches it; below it,
+    // the pose is upside down (an angle or offset off by 180°) and no walking result would mean anything.
+    const double comHeight_m =
+        ~model_->getCenterOfMass(s) * model_->getUpAxis() - model_->getDescription().contact->ground_height_m;
+    if (!(comHeight_m > 0))
+      throw InputError((model_->getDescription().file.empty() ? std::string("model") : model_->getDescription().file) +
+                       ": the initial pose (default_pose and the controller's initial_state.joints_deg) puts the "
+                       "whole-body centre of mass " + std::to_string(-comHeight_m) + " m below the ground when the "
+                       "lowest contact point touches it; is a joint angle or offset off by 180 deg?");
+    model_->getContact().resetContactState(s);
+  }
   for (const auto& m : model_->getMuscles()) m.setActivation(s, m.getParameters().min_excitation);
   model_->equilibrateMuscles(s);
   controllers_->initialize(s);

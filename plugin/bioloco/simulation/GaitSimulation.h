@@ -40,7 +40,8 @@ class GaitSimulation {
   const GaitInitialState& initialState() const { return initial_; }
 
   /** The initial State: pose, forward velocity of the root, root height so the lowest contact point is 1 mm
-   *  below the ground, equilibrated muscles, initialized controllers. */
+   *  below the ground, equilibrated muscles, initialized controllers. InputError when that puts the whole-body
+   *  centre of mass below the ground (an upside-down pose: an angle or offset off by 180°); run() starts here. */
   SimTK::State makeInitialState() const;
   /** Runs; if `timeseries` is given it receives one row per record interval. Never throws for numerical
    *  failure: the summary says unstable (also when a summary number is not finite), and its reason names the
