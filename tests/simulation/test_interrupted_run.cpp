@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "../support/TestFiles.h"
+#include "bioloco/analysis/ValidationReport.h"
 #include "bioloco/simulation/GaitResult.h"
 #include "bioloco/simulation/GaitSimulation.h"
 
@@ -82,7 +83,7 @@ TEST(InterruptedRun, AFlagSetFromAnotherThreadEndsTheRunWithAReadablePartialReco
   EXPECT_GT(s.metabolic_energy_J, 0.0);
   const GaitResult back = writeAndLoad("interrupted_by_thread", sim, s, ts, o);
   EXPECT_EQ(back.summary.run.status, "interrupted");
-  EXPECT_EQ(back.summary.run.simulated_time_s, s.simulated_time_s);
+  EXPECT_NEAR(back.summary.run.simulated_time_s, s.simulated_time_s, 1e-9);  // summary.yaml: 10 digits
   EXPECT_EQ(back.table.rows(), ts.rows());
 }
 
@@ -97,6 +98,25 @@ TEST(InterruptedRun, AnUnsetFlagChangesNothing) {
   EXPECT_EQ(flagged.status, "ok");
   EXPECT_EQ(flagged.distance_m, plain.distance_m);
   EXPECT_EQ(flagged.integrator_steps, plain.integrator_steps);
+}
+
+TEST(InterruptedRun, AStoppedRunIsScoredWithAWarningThatItStoppedEarly) {
+  const GaitSimulation sim = walker();
+  SimulationOptions o;
+  o.duration_s = 100;
+  o.max_integrator_steps = 8 * 1200;  // a deterministic early stop at 8 s (1/1200 s steps; 5 s transient)
+  CsvTable ts(sim.timeSeriesColumns());
+  const SimulationSummary s = sim.run(o, &ts);
+  ASSERT_EQ(s.status, "over_budget") << s.reason;
+  const GaitResult back = writeAndLoad("stopped_early_scored", sim, s, ts, o);
+  ValidationOptions v;
+  v.plots = false;
+  std::vector<ResultValidation> results = {validateResult(back.dir, v)};
+  EXPECT_GE(results[0].cycles, 1);
+  const ReportOutput out = writeValidationReport(results, v, test::freshOutputDir("stopped_early_report"));
+  bool warned = false;
+  for (const std::string& w : out.warnings) warned = warned || w.find("stopped early (status over_budget)") != std::string::npos;
+  EXPECT_TRUE(warned);
 }
 
 /** Starts `bioloco ARGS` with stderr to `log`; returns its PID (the shell execs bioloco, so the PID is bioloco's). */

@@ -215,6 +215,9 @@ ReportOutput writeValidationReport(std::vector<ResultValidation>& rs, const Vali
     cyclesTable(r).write(path(r.name + "_cycles.csv"), 17);
     ro.files.push_back(path(r.name + "_cycles.csv"));
     if (r.status == "fell") ro.warnings.push_back(r.name + ": the simulation fell; only cycles before the fall are scored");
+    if (r.status == "interrupted" || r.status == "over_budget")
+      ro.warnings.push_back(r.name + ": the simulation was stopped early (status " + r.status +
+                            "); only the cycles it completed are scored");
   }
 
   // Plots.
