@@ -141,6 +141,23 @@ TEST(BoundedCost, AbsurdIntegratorSettingsAndPopulationsAreRefusedWithTheRange) 
   EXPECT_NE(m.find("key 'simulation.fixed_step_s'"), std::string::npos) << m;
 }
 
+TEST(BoundedCost, TheLibraryRefusesSettingsOutsideTheirRangesBeforeRunning) {
+  // A 1e-300 s step never finishes its first 0.01 s chunk (measured: a 0.01 s run with a 1 s wall budget was
+  // still running after 10 s), so budgets checked between chunks cannot catch it: run() refuses it first.
+  const GaitSimulation sim(sourcePath(kModel), sourcePath(kController));
+  SimulationOptions o;
+  o.fixed_step_s = 1e-300;
+  const std::string m = inputError([&] { sim.run(o); });
+  EXPECT_NE(m.find("SimulationOptions::fixed_step_s: 1e-300 outside the allowed range [1e-06, 0.01]"), std::string::npos)
+      << m;
+  o = SimulationOptions();
+  o.duration_s = 1e300;
+  EXPECT_NE(inputError([&] { sim.run(o); }).find("SimulationOptions::duration_s"), std::string::npos);
+  o = SimulationOptions();
+  o.record_interval_s = 1e-9;
+  EXPECT_NE(inputError([&] { sim.run(o); }).find("SimulationOptions::record_interval_s"), std::string::npos);
+}
+
 TEST(BoundedCost, AScenarioSampleOverItsStepBudgetGetsTheFailureCostWithTheReason) {
   const OptimizationScenario s = parseOptimizationScenario(
       "format: bioloco-scenario/1\nmodel: ../gh2010_walker.yaml\ncontroller: ../controllers/walk_1.25_default.yaml\n"

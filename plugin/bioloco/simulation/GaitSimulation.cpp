@@ -182,6 +182,7 @@ State GaitSimulation::makeInitialState() const {
 std::vector<std::string> GaitSimulation::timeSeriesColumns() const { return GaitRecorder(*model_, *controllers_).columns(); }
 
 SimulationSummary GaitSimulation::run(const SimulationOptions& o, CsvTable* ts) const {
+  checkSimulationOptions(o);  // bad settings are bad input, before anything runs
   SimulationSummary sum;
   const auto wall0 = std::chrono::steady_clock::now();
   State s0 = makeInitialState();

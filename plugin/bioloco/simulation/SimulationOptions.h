@@ -46,6 +46,13 @@ struct SimulationOptions {
   std::function<void(double simulated_s, double wall_s)> progress;
 };
 
+/** InputError "SimulationOptions::KEY: VALUE outside the allowed range [MIN, MAX]" for a setting outside
+ *  SimulationSettingRanges (the integrator's own setting only: `fixed_step_s` for a fixed-step integrator,
+ *  `accuracy` for the others), a record interval neither 0 nor in [1e-4, duration], a negative budget or fall
+ *  setting. GaitSimulation::run() calls it, so a library caller (e.g. Python) cannot start an endless run either:
+ *  the budgets are checked between chunks, and a 1e-300 s step never finishes its first chunk. */
+void checkSimulationOptions(const SimulationOptions& options);
+
 /** The fixed step a fixed-step integrator actually takes (s): `options.fixed_step_s`, capped at the controllers'
  *  largest tolerated step `max_step_s` (their smallest neural delay; ControllerComposition::maxStepSize). */
 double fixedStepUsed(const SimulationOptions& options, double max_step_s);
