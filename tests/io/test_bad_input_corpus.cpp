@@ -116,10 +116,13 @@ std::string schemaKey(const std::string& path) {
 /** The shipped files of one kind: every scalar of a schema key not yet mutated, set to each bad value. */
 void runKind(const std::string& kind, const std::string& folder, const Loader& load, Corpus* corpus) {
   const auto t0 = std::chrono::steady_clock::now();
-  for (const auto& entry : fs::directory_iterator(test::sourcePath("models/" + folder))) {
-    if (entry.path().extension() != ".yaml") continue;
-    const std::string rel = (folder.empty() ? "" : folder + "/") + entry.path().filename().string();
-    const std::string name = entry.path().string(), dir = entry.path().parent_path().string();
+  std::vector<fs::path> files;  // by name, so that "the first file that has a key" is the same everywhere
+  for (const auto& entry : fs::directory_iterator(test::sourcePath("models/" + folder)))
+    if (entry.path().extension() == ".yaml") files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+  for (const fs::path& file : files) {
+    const std::string rel = (folder.empty() ? "" : folder + "/") + file.filename().string();
+    const std::string name = file.string(), dir = file.parent_path().string();
     const std::string text = test::readFile(name);
     ++corpus->files;
     std::vector<Scalar> scalars;

@@ -146,24 +146,27 @@ int exitStatus(pid_t pid) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
 }
 
-TEST(InterruptCommand, SigintStopsSimulateWithAPartialRecordAndExitStatus130) {
-  const std::string out = test::freshOutputDir("cli_sigint_simulate");
-  const std::string log = out + "/stderr.log";
-  const pid_t pid = startCli("simulate " + sourcePath("models/gh2010_walker.yaml") + " --controller " +
-                                 sourcePath("models/controllers/walk_1.25_default.yaml") + " --duration 1000 --out " +
-                                 out + "/run",
-                             log);
-  ASSERT_TRUE(waitForLog(log, "[simulate] ", 60)) << readFile(log);  // the header: the handlers are installed
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  ASSERT_EQ(kill(pid, SIGINT), 0);
-  EXPECT_EQ(exitStatus(pid), 130) << readFile(log);
-  EXPECT_NE(readFile(log).find("interrupted by a signal"), std::string::npos) << readFile(log);
-  const GaitResult r = loadGaitResult(out + "/run");
-  EXPECT_EQ(r.summary.run.status, "interrupted");
-  EXPECT_GT(r.summary.run.simulated_time_s, 0.0);
-  EXPECT_LT(r.summary.run.simulated_time_s, 1000.0);
-  EXPECT_NEAR(r.endTime(), r.summary.run.simulated_time_s, 1e-9);
-  EXPECT_FALSE(std::filesystem::exists(out + "/run/.bioloco.lock"));  // released on the way out
+TEST(InterruptCommand, SigintOrSigtermStopsSimulateWithAPartialRecordAndExitStatus130) {
+  for (const int signal : {SIGINT, SIGTERM}) {
+    const std::string out = test::freshOutputDir("cli_signal_simulate_" + std::to_string(signal));
+    const std::string log = out + "/stderr.log";
+    const pid_t pid = startCli("simulate " + sourcePath("models/gh2010_walker.yaml") + " --controller " +
+                                   sourcePath("models/controllers/walk_1.25_default.yaml") +
+                                   " --duration 1000 --out " + out + "/run",
+                               log);
+    ASSERT_TRUE(waitForLog(log, "[simulate] ", 60)) << readFile(log);  // the header: the handlers are installed
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    ASSERT_EQ(kill(pid, signal), 0);
+    EXPECT_EQ(exitStatus(pid), 130) << readFile(log);
+    EXPECT_NE(readFile(log).find("interrupted by a signal"), std::string::npos) << readFile(log);
+    EXPECT_EQ(readFile(log).find("[simulate] t = "), std::string::npos) << readFile(log);  // no progress: < 3 s
+    const GaitResult r = loadGaitResult(out + "/run");
+    EXPECT_EQ(r.summary.run.status, "interrupted");
+    EXPECT_GT(r.summary.run.simulated_time_s, 0.0);
+    EXPECT_LT(r.summary.run.simulated_time_s, 1000.0);
+    EXPECT_NEAR(r.endTime(), r.summary.run.simulated_time_s, 1e-9);
+    EXPECT_FALSE(std::filesystem::exists(out + "/run/.bioloco.lock"));  // released on the way out
+  }
 }
 
 TEST(InterruptCommand, SigintStopsOptimizeWithAGenerationZeroCheckpointThatResumes) {
