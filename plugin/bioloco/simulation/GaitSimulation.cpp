@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "bioloco/control/ReflexControllerComponent.h"
@@ -160,7 +161,18 @@ State GaitSimulation::makeInitialState() const {
   // Forward velocity of every body: the root's, with every other mobilizer at rest relative to its parent.
   root.setUToFitLinearVelocity(s, ~R_GF * model_->getForwardAxis() * initial_.pelvis_vx_mps);
   model_->getSystem().realize(s, SimTK::Stage::Position);
-  if (model_->hasContact()) model_->getContact().resetContactState(s);
+  if (model_->hasContact()) {
+    // A standing pose has its mass centre above the ground once its lowest contact point touches it; below it,
+    // the pose is upside down (an angle or offset off by 180°) and no walking result would mean anything.
+    const double comHeight_m =
+        ~model_->getCenterOfMass(s) * model_->getUpAxis() - model_->getDescription().contact->ground_height_m;
+    if (!(comHeight_m > 0))
+      throw InputError((model_->getDescription().file.empty() ? std::string("model") : model_->getDescription().file) +
+                       ": the initial pose (default_pose and the controller's initial_state.joints_deg) puts the "
+                       "whole-body centre of mass " + std::to_string(-comHeight_m) + " m below the ground when the "
+                       "lowest contact point touches it; is a joint angle or offset off by 180 deg?");
+    model_->getContact().resetContactState(s);
+  }
   for (const auto& m : model_->getMuscles()) m.setActivation(s, m.getParameters().min_excitation);
   model_->equilibrateMuscles(s);
   controllers_->initialize(s);
@@ -170,6 +182,7 @@ State GaitSimulation::makeInitialState() const {
 std::vector<std::string> GaitSimulation::timeSeriesColumns() const { return GaitRecorder(*model_, *controllers_).columns(); }
 
 SimulationSummary GaitSimulation::run(const SimulationOptions& o, CsvTable* ts) const {
+  checkSimulationOptions(o);  // bad settings are bad input, before anything runs
   SimulationSummary sum;
   const auto wall0 = std::chrono::steady_clock::now();
   State s0 = makeInitialState();
@@ -191,6 +204,13 @@ SimulationSummary GaitSimulation::run(const SimulationOptions& o, CsvTable* ts) 
   EndQuantities lastGood = endQuantities(*model_, integ->getState(), sagittal);
   int failedChunk = 0;  // the chunk in which the run went non-finite or the integrator failed (1-based)
   for (int k = 1; k <= n; ++k) {
+    if (o.stop_requested && o.stop_requested->load(std::memory_order_relaxed)) {
+      const double at = integ->getTime();
+      sum.reason = "interrupted at t = " + std::to_string(at) + " s of " + std::to_string(o.duration_s) +
+                   " s (stop requested)" + (sum.fell ? "; " + sum.reason : "");
+      sum.status = "interrupted";
+      break;
+    }
     const double t = std::min(k * chunk, o.duration_s);
     try {
       stepper.stepTo(t);
@@ -218,6 +238,27 @@ SimulationSummary GaitSimulation::run(const SimulationOptions& o, CsvTable* ts) 
       sum.status = "fell";
       sum.reason = "fell at t = " + std::to_string(s.getTime()) + " s";
       if (o.stop_on_fall) break;
+    }
+    // Budgets and progress (the clock is read only when one of them needs it).
+    const auto overBudget = [&](const std::string& what) {
+      sum.reason = what + " exceeded at t = " + std::to_string(s.getTime()) + " s of " + std::to_string(o.duration_s) +
+                   " s" + (sum.fell ? "; " + sum.reason : "");
+      sum.status = "over_budget";
+    };
+    if (o.max_integrator_steps > 0 && integ->getNumStepsAttempted() > o.max_integrator_steps) {
+      overBudget("step budget of " + std::to_string(o.max_integrator_steps) + " integrator steps (" +
+                 std::to_string(integ->getNumStepsAttempted()) + " attempted)");
+      break;
+    }
+    if (o.max_wall_time_s > 0 || o.progress) {
+      const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+      if (o.max_wall_time_s > 0 && wall_s > o.max_wall_time_s) {
+        char budget[128];
+        std::snprintf(budget, sizeof budget, "wall-time budget of %g s (%.3f s used)", o.max_wall_time_s, wall_s);
+        overBudget(budget);
+        break;
+      }
+      if (o.progress) o.progress(s.getTime(), wall_s);
     }
   }
   double diagnosisWall_s = 0;  // not part of the run's wall time (its real-time factor describes the simulation)

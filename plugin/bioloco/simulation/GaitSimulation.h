@@ -40,11 +40,14 @@ class GaitSimulation {
   const GaitInitialState& initialState() const { return initial_; }
 
   /** The initial State: pose, forward velocity of the root, root height so the lowest contact point is 1 mm
-   *  below the ground, equilibrated muscles, initialized controllers. */
+   *  below the ground, equilibrated muscles, initialized controllers. InputError when that puts the whole-body
+   *  centre of mass below the ground (an upside-down pose: an angle or offset off by 180°); run() starts here. */
   SimTK::State makeInitialState() const;
   /** Runs; if `timeseries` is given it receives one row per record interval. Never throws for numerical
    *  failure: the summary says unstable (also when a summary number is not finite), and its reason names the
-   *  state entry that went non-finite first and when (a replay after the failure: NonFiniteDiagnosis.h). */
+   *  state entry that went non-finite first and when (a replay after the failure: NonFiniteDiagnosis.h). When
+   *  `options.stop_requested` becomes true the run ends at the next chunk boundary with status `interrupted` (the
+   *  time series and summary then cover the part simulated so far). */
   SimulationSummary run(const SimulationOptions& options, CsvTable* timeseries = nullptr) const;
   /** Columns of the time series (fixed for a model). */
   std::vector<std::string> timeSeriesColumns() const;
