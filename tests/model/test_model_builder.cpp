@@ -448,3 +448,33 @@ TEST(ModelBuilder, GaitBlockNamesFileLineAndKey) {
 
 }  // namespace
 }  // namespace bioloco
+
+namespace bioloco {
+namespace {
+// One MTU's parameters (the Python module's `model.muscles["SOL_r"]`): read as built, set for that MTU only.
+TEST(ModelBuilder, OneMtuCanBeChangedWithoutItsTypeOrTheOtherLeg) {
+  ModelDescription d = loadModelDescription(test::sourcePath("models/gh2010_walker.yaml"));
+  const std::vector<std::string> names = mtuNames(d);
+  ASSERT_EQ(names.size(), 16u);
+  EXPECT_EQ(names.front(), "SOL_r");
+  MusculotendonParameters sol = mtuParameters(d, "SOL_r");
+  EXPECT_EQ(sol.name, "SOL_r");
+  EXPECT_EQ(sol.max_isometric_force_N, d.muscle_set.get("SOL").max_isometric_force_N);
+  sol.max_isometric_force_N *= 0.25;
+  setMtuParameters(&d, sol);
+  EXPECT_EQ(mtuParameters(d, "SOL_r").max_isometric_force_N, sol.max_isometric_force_N);
+  EXPECT_EQ(mtuParameters(d, "SOL_l").max_isometric_force_N, d.muscle_set.get("SOL").max_isometric_force_N);
+  const MusculoskeletalModel model(d);
+  for (const auto& m : model.getMuscles())
+    if (m.getParameters().name == "SOL_r") EXPECT_EQ(m.getParameters().max_isometric_force_N, sol.max_isometric_force_N);
+  try {
+    mtuParameters(d, "SOLL_r");
+    ADD_FAILURE() << "no throw";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("no MTU 'SOLL_r' (did you mean 'SOL_r'?)"), std::string::npos) << e.what();
+  }
+  sol.max_isometric_force_N = -1;
+  EXPECT_THROW(setMtuParameters(&d, sol), InputError);
+}
+}  // namespace
+}  // namespace bioloco

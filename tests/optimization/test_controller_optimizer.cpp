@@ -781,3 +781,50 @@ TEST(ControllerOptimizer, AStopEndsTheRunningSimulationsOfAGeneration) {
 
 }  // namespace
 }  // namespace bioloco
+
+namespace bioloco {
+namespace {
+// The per-generation callback (the Python module's `callback`): false stops the run after that generation's files,
+// and a resume continues it exactly.
+TEST(ControllerOptimizer, APerGenerationCallbackStopsTheRunAndResumeContinuesIt) {
+  const auto full = ControllerOptimizer(testScenario(), quietOptions(tmpDir("cb_full"), 1), synthetic).run();
+  const std::string dir = tmpDir("cb_stopped");
+  ControllerOptimizerOptions o = quietOptions(dir, 2);
+  std::vector<int> seen;
+  o.on_generation = [&](const GenerationRecord& g) {
+    seen.push_back(g.generation);
+    return g.generation < 2;
+  };
+  const auto stopped = ControllerOptimizer(testScenario(), o, synthetic).run();
+  EXPECT_EQ(stopped.stop_reason, "callback");
+  EXPECT_EQ(stopped.generations, 2);
+  EXPECT_EQ(seen, (std::vector<int>{1, 2}));
+  ControllerOptimizerOptions more = quietOptions(dir, 2);
+  more.resume = true;
+  const auto resumed = ControllerOptimizer(testScenario(), more, synthetic).run();
+  EXPECT_EQ(resumed.generations, full.generations);
+  EXPECT_EQ(resumed.cmaes_state, full.cmaes_state);
+  EXPECT_EQ(resumed.best_cost, full.best_cost);
+}
+
+// Paper names resolve to the file's dotted keys; setInRange refuses what the loader would.
+TEST(ReflexControllerParameterSpace, PaperNamesResolveAndSetInRangeChecks) {
+  ControllerSetup s = loadControllerSetup(src("models/controllers/walk_1.25_default.yaml"));
+  EXPECT_EQ(ReflexControllerParameterSpace::resolveName(s, "G_SOL"), "stance.G_SOL");
+  EXPECT_EQ(ReflexControllerParameterSpace::resolveName(s, "G_TA"), "stance.G_TA");
+  EXPECT_EQ(ReflexControllerParameterSpace::resolveName(s, "G_TA (swing)"), "swing.G_TA");
+  EXPECT_EQ(ReflexControllerParameterSpace::resolveName(s, "swing.d_SP"), "swing.d_SP");
+  EXPECT_EQ(ReflexControllerParameterSpace::resolveName(s, "joints_deg.hip_r"), "initial_state.joints_deg.hip_r");
+  try {
+    ReflexControllerParameterSpace::resolveName(s, "G_SOLL");
+    ADD_FAILURE() << "no throw";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("did you mean: stance.G_SOL"), std::string::npos) << e.what();
+  }
+  ReflexControllerParameterSpace::setInRange(s, "stance.G_SOL", 2.5);
+  EXPECT_EQ(ReflexControllerParameterSpace::get(s, "stance.G_SOL"), 2.5);
+  EXPECT_THROW(ReflexControllerParameterSpace::setInRange(s, "stance.G_SOL", 1e9), InputError);
+  EXPECT_THROW(ReflexControllerParameterSpace::setInRange(s, "stance.G_SOL", std::nan("")), InputError);
+}
+}  // namespace
+}  // namespace bioloco

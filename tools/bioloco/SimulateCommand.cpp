@@ -44,14 +44,7 @@ int runSimulate(int argc, char** argv) {
   if (cl.positional().size() != 1) throw InputError("expected one model file\n" + std::string(kHelp));
   const std::string model = cl.positional()[0], controller = cl.require("--controller"), out = cl.require("--out");
   SimulationOptions o;
-  // Every number is checked against a finite range, so a run cannot silently overflow or never end.
-  auto inRange = [](const char* option, double v, double lo, double hi, const char* unit) {
-    if (!(v >= lo && v <= hi))
-      throw InputError(std::string(option) + ": " + formatDoubleExact(v) + " is outside [" + formatDoubleExact(lo) + ", " +
-                       formatDoubleExact(hi) + "] " + unit);
-  };
   o.duration_s = cl.getDouble("--duration", o.duration_s);
-  inRange("--duration", o.duration_s, 1e-3, 1e5, "s");
   if (cl.has("--integrator") && !parseIntegratorKind(cl.get("--integrator", ""), &o.integrator))
     throw InputError("--integrator: unknown '" + cl.get("--integrator", "") + "' (" + integratorKindNames() + ")");
   const GaitSimulation sim(model, controller);
@@ -61,9 +54,7 @@ int runSimulate(int argc, char** argv) {
   o.fixed_step_s = cl.getDouble("--fixed-step", o.fixed_step_s);
   o.record_interval_s = cl.getDouble("--record-interval", o.record_interval_s);
   o.stop_on_fall = !cl.has("--no-stop-on-fall");
-  inRange("--accuracy", o.accuracy, 1e-12, 1.0, "(relative)");
-  inRange("--fixed-step", o.fixed_step_s, 1e-6, 0.05, "s");
-  if (o.record_interval_s != 0) inRange("--record-interval", o.record_interval_s, 1e-4, o.duration_s, "s (or 0: summary only)");
+  checkSimulationOptions(o, {"--duration", "--accuracy", "--fixed-step", "--record-interval"});
 
   const FolderLock lock(out, "bioloco simulate");  // one writer per folder
   for (const std::string& f : removeStaleTemporaryFiles(out))  // left by a killed writer

@@ -118,7 +118,9 @@ std::string describeOptions(const ValidationOptions& o) {
   return s.str();
 }
 
-CsvTable cyclesTable(const ResultValidation& r) {
+}  // namespace
+
+CsvTable validationCyclesTable(const ResultValidation& r) {
   std::vector<std::string> cols = {"percent_gait_cycle"};
   for (int j = 0; j < 3; ++j) cols.push_back(angleColumnStem(j) + "_mean"), cols.push_back(angleColumnStem(j) + "_sd");
   for (int j = 0; j < 3; ++j) cols.push_back(momentColumnStem(j) + "_mean"), cols.push_back(momentColumnStem(j) + "_sd");
@@ -133,18 +135,21 @@ CsvTable cyclesTable(const ResultValidation& r) {
   }
   return t;
 }
-}  // namespace
 
 ResultValidation validateResult(const std::string& dir, const ValidationOptions& o) {
-  ResultValidation r;
-  r.dir = dir;
-  fs::path p(dir);
-  r.name = (p.filename().empty() ? p.parent_path() : p).filename().string();
   GaitResultOptions load;
   load.load_model = !(o.mass_kg > 0);  // the body mass comes from the model unless given
   load.required_summary_keys = {"mean_speed_mps"};
   load.model_hint = "run from the folder simulate ran in, or pass --mass KG";
-  const GaitResult result = loadGaitResult(dir, load);
+  const fs::path p(dir);
+  return validateGaitResult(loadGaitResult(dir, load), (p.filename().empty() ? p.parent_path() : p).filename().string(), o);
+}
+
+ResultValidation validateGaitResult(const GaitResult& result, const std::string& name, const ValidationOptions& o) {
+  ResultValidation r;
+  r.dir = result.dir;
+  r.name = name;
+  result.table.requireFinite();  // loadGaitResult has checked a folder's; a result made in memory may hold NaN
   r.mean_speed_mps = result.summary.run.mean_speed_mps;
   r.status = result.summary.has("status") ? result.summary.run.status : "";
   r.model = result.summary.model;
@@ -198,6 +203,43 @@ ValidationBatch validateResults(const std::vector<std::string>& dirs, const Vali
   return b;
 }
 
+std::vector<std::vector<ValidationTableCell>> validationTableRows(const std::vector<ResultValidation>& rs,
+                                                                  const ValidationOptions& o) {
+  std::vector<std::vector<ValidationTableCell>> out;
+  for (const auto& r : rs) {
+    std::vector<ValidationTableCell> row;
+    auto text = [&](const char* c, const std::string& v) { row.push_back({c, false, 0, v}); };
+    auto number = [&](const std::string& c, double v) { row.push_back({c, true, v, ""}); };
+    auto count = [&](const char* c, int v) { row.push_back({c, true, double(v), "", true}); };
+    text("result", r.name);
+    text("result_dir", r.dir);
+    text("reference", r.reference.name);
+    number("reference_speed_mps", r.reference.speed_mps);
+    text("gait", r.gait);
+    number("mean_speed_mps", r.mean_speed_mps);
+    number("mass_kg", r.mass_kg);
+    count("cycles", r.cycles);
+    count("dropped_cycles", r.dropped_cycles);
+    number("cycle_duration_s", r.cycle_duration_s);
+    number("angle_sd_floor_deg", o.score.angle_sd_floor_deg);
+    number("moment_sd_floor_Nm_per_kg", o.score.moment_sd_floor_Nm_per_kg);
+    std::vector<std::pair<const char*, const JointScores*>> groups = {
+        {"angle", &r.scores.angles}, {"angle_offset_removed", &r.scores.angles_offset_removed}, {"moment", &r.scores.moments}};
+    if (o.score.align) {
+      groups.push_back({"aligned_angle", &r.scores.angles_aligned});
+      groups.push_back({"aligned_moment", &r.scores.moments_aligned});
+    }
+    for (std::size_t k = 0; k < groups.size(); ++k) {
+      if (k == 3) count("shift_pct", r.scores.shift_pct);
+      const char* joints[] = {"hip", "knee", "ankle"};
+      for (int j = 0; j < 3; ++j) number(std::string(groups[k].first) + "_" + joints[j], groups[k].second->joint[j]);
+      number(std::string(groups[k].first) + "_average", groups[k].second->average);
+    }
+    out.push_back(row);
+  }
+  return out;
+}
+
 ReportOutput writeValidationReport(std::vector<ResultValidation>& rs, const ValidationOptions& o, const std::string& out,
                                    const std::vector<SkippedResult>& skipped) {
   ReportOutput ro;
@@ -212,7 +254,7 @@ ReportOutput writeValidationReport(std::vector<ResultValidation>& rs, const Vali
   };
 
   for (const auto& r : rs) {
-    cyclesTable(r).write(path(r.name + "_cycles.csv"), 17);
+    validationCyclesTable(r).write(path(r.name + "_cycles.csv"), 17);
     ro.files.push_back(path(r.name + "_cycles.csv"));
     if (r.status == "fell") ro.warnings.push_back(r.name + ": the simulation fell; only cycles before the fall are scored");
   }
@@ -284,28 +326,22 @@ ReportOutput writeValidationReport(std::vector<ResultValidation>& rs, const Vali
 
   // table.csv
   std::ostringstream csv;
-  csv << "result,result_dir,reference,reference_speed_mps,gait,mean_speed_mps,mass_kg,cycles,dropped_cycles,"
-         "cycle_duration_s,angle_sd_floor_deg,moment_sd_floor_Nm_per_kg";
-  const char* groups[] = {"angle", "angle_offset_removed", "moment"};
-  for (const char* g : groups)
-    for (const char* j : {"hip", "knee", "ankle", "average"}) csv << "," << g << "_" << j;
-  if (o.score.align) {
-    csv << ",shift_pct";
-    for (const char* g : {"aligned_angle", "aligned_moment"})
-      for (const char* j : {"hip", "knee", "ankle", "average"}) csv << "," << g << "_" << j;
+  const auto rows = validationTableRows(rs, o);
+  if (rows.empty()) {  // the header alone
+    ResultValidation none;
+    const auto header = validationTableRows({none}, o);
+    for (std::size_t k = 0; k < header[0].size(); ++k) csv << (k ? "," : "") << header[0][k].column;
+    csv << "\n";
   }
-  csv << "\n";
-  for (const auto& r : rs) {
-    csv << r.name << "," << r.dir << "," << r.reference.name << "," << full(r.reference.speed_mps) << "," << r.gait << ","
-        << full(r.mean_speed_mps) << "," << full(r.mass_kg) << "," << r.cycles << "," << r.dropped_cycles << ","
-        << full(r.cycle_duration_s) << "," << full(o.score.angle_sd_floor_deg) << "," << full(o.score.moment_sd_floor_Nm_per_kg);
-    std::vector<const JointScores*> ss = {&r.scores.angles, &r.scores.angles_offset_removed, &r.scores.moments};
-    if (o.score.align) ss.push_back(&r.scores.angles_aligned), ss.push_back(&r.scores.moments_aligned);
-    for (std::size_t k = 0; k < ss.size(); ++k) {
-      if (k == 3) csv << "," << r.scores.shift_pct;
-      for (double v : ss[k]->joint) csv << "," << full(v);
-      csv << "," << full(ss[k]->average);
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    if (r == 0) {
+      for (std::size_t k = 0; k < rows[r].size(); ++k) csv << (k ? "," : "") << rows[r][k].column;
+      csv << "\n";
     }
+    for (std::size_t k = 0; k < rows[r].size(); ++k)
+      csv << (k ? "," : "") << (rows[r][k].is_count    ? std::to_string(static_cast<long long>(rows[r][k].number))
+                                : rows[r][k].is_number ? full(rows[r][k].number)
+                                                       : rows[r][k].text);
     csv << "\n";
   }
   put("table.csv", csv.str());

@@ -23,6 +23,7 @@
 #include "bioloco/analysis/GaitCycles.h"
 #include "bioloco/analysis/HumanReference.h"
 #include "bioloco/analysis/StandardScore.h"
+#include "bioloco/simulation/GaitResult.h"
 
 namespace bioloco {
 
@@ -53,6 +54,11 @@ struct ResultValidation {
  *  columns, or no cycle. */
 ResultValidation validateResult(const std::string& dir, const ValidationOptions& options);
 
+/** Scores a result already read or made in memory (GaitResult: its summary's mean_speed_mps, its time series and,
+ *  unless `options.mass_kg` is given, its model's mass); `name` is the row's name in the report. What
+ *  validateResult does after reading the folder. InputError on missing columns, non-finite values or no cycle. */
+ResultValidation validateGaitResult(const GaitResult& result, const std::string& name, const ValidationOptions& options);
+
 /** A result folder that could not be scored, and why (the error message). */
 struct SkippedResult {
   std::string dir, reason;
@@ -66,6 +72,25 @@ struct ValidationBatch {
  *  fall; any error) and lists them in `skipped`; a single folder's error, or the first error when none can be
  *  scored, is thrown (InputError). */
 ValidationBatch validateResults(const std::vector<std::string>& dirs, const ValidationOptions& options);
+
+/** One cell of table.csv: its column, and its value as a number (exact; `is_count`: an integer) or as text. */
+struct ValidationTableCell {
+  std::string column;
+  bool is_number = false;
+  double number = 0;
+  std::string text;
+  bool is_count = false;
+};
+/** The rows of table.csv, one per result, cells in column order (the table.csv writer writes these; the Python
+ *  module's `Validation.scores`): result, result_dir, reference, reference_speed_mps, gait, mean_speed_mps,
+ *  mass_kg, cycles, dropped_cycles, cycle_duration_s, angle_sd_floor_deg, moment_sd_floor_Nm_per_kg, then
+ *  angle_, angle_offset_removed_ and moment_ hip/knee/ankle/average (standard scores, dimensionless), and with
+ *  `options.score.align` shift_pct and aligned_angle_, aligned_moment_ likewise. */
+std::vector<std::vector<ValidationTableCell>> validationTableRows(const std::vector<ResultValidation>& results,
+                                                                  const ValidationOptions& options);
+/** The simulated 101-point cycle curves of a result, as OUT/<result>_cycles.csv holds them: percent_gait_cycle,
+ *  then `<angle stem>_mean`/`_sd` (deg), `<moment stem>_mean`/`_sd` (N·m/kg), `<MTU>_a_mean`/`_sd`. */
+CsvTable validationCyclesTable(const ResultValidation& result);
 
 struct ReportOutput {
   std::vector<std::string> files;     ///< paths written

@@ -145,6 +145,12 @@ std::vector<ControllerComponentFactory> parseControllerComponents(const YamlNode
 }
 
 ControllerDescription loadControllerDescription(const std::string& path) {
+  std::optional<ControllerSetup> unused;
+  return loadControllerDescription(path, &unused);
+}
+
+ControllerDescription loadControllerDescription(const std::string& path, std::optional<ControllerSetup>* reflexSetup) {
+  reflexSetup->reset();
   const YamlNode root = YamlNode::loadFile(path);
   if (!root.isMap()) throw root.error("expected a controller file (a map with a 'format:' key)");
   const std::string format = root.has("format") ? root["format"].asString() : "";
@@ -152,6 +158,7 @@ ControllerDescription loadControllerDescription(const std::string& path) {
     const ControllerSetup setup = parseControllerSetup(root);
     ControllerDescription d = reflexControllerDescription(setup.parameters, setup.initial_state);
     d.file = path;
+    *reflexSetup = setup;
     return d;
   }
   root.expectKeys({"format", "components"}, {"name", "source", "provenance", "initial_state"});

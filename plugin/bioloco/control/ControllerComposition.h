@@ -27,10 +27,12 @@
  */
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "bioloco/control/ControllerComponent.h"
+#include "bioloco/control/ControllerSetup.h"
 #include "bioloco/control/GaitInitialState.h"
 #include "bioloco/control/ReflexControllerParameters.h"
 #include "bioloco/io/YamlNode.h"
@@ -62,6 +64,9 @@ void visitControllerComponentEntries(const YamlNode& list, const std::string& ba
                                      const ControllerComponentEntryVisitor& visit);
 /** Loads a reflex controller file or a composition file (InputError with file:line:column:key). */
 ControllerDescription loadControllerDescription(const std::string& path);
+/** Same; for a reflex controller file also its ControllerSetup (the numbers addressable by name,
+ *  ReflexControllerParameterSpace.h) into `*reflex_setup`, which is reset for a composition file. */
+ControllerDescription loadControllerDescription(const std::string& path, std::optional<ControllerSetup>* reflex_setup);
 /** The description of one reflex controller with the given parameters (the optimizer's samples). */
 ControllerDescription reflexControllerDescription(const ReflexControllerParameters& parameters,
                                                   const GaitInitialState& initial_state);

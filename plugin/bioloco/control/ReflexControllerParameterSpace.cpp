@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "bioloco/control/ReflexControllerParameterTable.h"
+#include "bioloco/core/NumberFormat.h"
 #include "bioloco/io/EditDistance.h"
 #include "bioloco/io/InputError.h"
 
@@ -47,7 +48,8 @@ std::string lastComponent(const std::string& s) {
   std::vector<std::pair<std::size_t, std::string>> scored;
   const std::size_t limit = std::max<std::size_t>(3, name.size() / 4);
   for (const auto& p : all) {
-    std::size_t d = editDistance(name, p.name);
+    // Close to the full name or to its last component (a paper name: "G_SOLL" for "stance.G_SOL").
+    std::size_t d = std::min(editDistance(name, p.name), editDistance(name, lastComponent(p.name)));
     // The same last component (e.g. "G_SOL" for "stance.G_SOL") counts as close.
     if (lastComponent(p.name) == lastComponent(name) || lastComponent(p.name) == name) d = std::min<std::size_t>(d, 1);
     if (d <= limit) scored.push_back({d, p.name});
@@ -86,6 +88,23 @@ std::vector<ControllerParameterInfo> ReflexControllerParameterSpace::parameters(
   return out;
 }
 
+std::string ReflexControllerParameterSpace::resolveName(const ControllerSetup& setup, const std::string& name) {
+  if (resolve(setup, name).decl) return name;
+  std::vector<std::string> matches;
+  for (const Decl& d : controllerParameterTable())  // the paper's symbol of a number (G_TA, "G_TA (swing)")
+    if (isNumeric(d) && name == d.symbol) matches.push_back(d.key);
+  if (matches.size() == 1) return matches.front();
+  for (const auto& p : parameters(setup))
+    if (p.name.size() > name.size() && p.name.compare(p.name.size() - name.size(), name.size(), name) == 0 &&
+        p.name[p.name.size() - name.size() - 1] == '.')
+      matches.push_back(p.name);
+  if (matches.size() == 1) return matches.front();
+  if (matches.empty()) unknown(setup, name);
+  std::string all;
+  for (const auto& m : matches) all += (all.empty() ? "" : ", ") + m;
+  throw InputError("controller parameter '" + name + "' is ambiguous: " + all + " (give the full name)");
+}
+
 bool ReflexControllerParameterSpace::has(const ControllerSetup& setup, const std::string& name) {
   return resolve(setup, name).decl != nullptr;
 }
@@ -112,6 +131,14 @@ void ReflexControllerParameterSpace::set(ControllerSetup& setup, const std::stri
     case Kind::kCoordinateValues: r.decl->coordinates(setup)[r.entry] = value; return;
     default: r.decl->number(setup) = r.decl->toStruct(value); return;
   }
+}
+
+void ReflexControllerParameterSpace::setInRange(ControllerSetup& setup, const std::string& name, double value) {
+  const ControllerParameterInfo i = info(setup, name);
+  if (!(value >= i.min && value <= i.max))
+    throw InputError("controller parameter '" + name + "': " + formatDoubleExact(value) + " is outside [" +
+                     formatDoubleExact(i.min) + ", " + formatDoubleExact(i.max) + "]");
+  set(setup, name, value);
 }
 
 }  // namespace bioloco

@@ -33,6 +33,11 @@ class ReflexControllerParameterSpace {
  public:
   /** All names of `setup`, in file order. */
   static std::vector<ControllerParameterInfo> parameters(const ControllerSetup& setup);
+  /** The full name of `name`: itself when it is one, else the number whose paper symbol it is (the table's
+   *  `symbol`: "G_SOL" → "stance.G_SOL", "G_TA" → "stance.G_TA", "G_TA (swing)" → "swing.G_TA"), else the one
+   *  name that ends in "." + `name` ("p.SOL" → "stance.p.SOL", "hip_r" → "initial_state.joints_deg.hip_r").
+   *  InputError as info() when none does, and listing them when several do (e.g. "HAM.K_per_rad"). */
+  static std::string resolveName(const ControllerSetup& setup, const std::string& name);
   /** True when `name` names a number of `setup`. */
   static bool has(const ControllerSetup& setup, const std::string& name);
   /** Info of one name; InputError "unknown controller parameter 'X'; did you mean: ..." (close matches, or the
@@ -42,6 +47,9 @@ class ReflexControllerParameterSpace {
   static double get(const ControllerSetup& setup, const std::string& name);
   /** Sets a value given in file units. InputError for unknown names; no range check (see info()). */
   static void set(ControllerSetup& setup, const std::string& name, double value);
+  /** Same, refusing a value outside info()'s range (the loader's) or not finite: InputError "controller
+   *  parameter 'NAME': VALUE is outside [MIN, MAX]". */
+  static void setInRange(ControllerSetup& setup, const std::string& name, double value);
 };
 
 }  // namespace bioloco

@@ -17,4 +17,19 @@ std::size_t editDistance(const std::string& a, const std::string& b) {
   return prev[b.size()];
 }
 
+std::string closestName(const std::string& key, const std::vector<std::string>& candidates, std::size_t max_distance) {
+  std::string best;
+  std::size_t bestDistance = max_distance;  // suggest only close matches
+  for (const auto& c : candidates) {
+    const std::size_t d = editDistance(key, c);
+    if (d < bestDistance) bestDistance = d, best = c;
+  }
+  return best;
+}
+
+std::string didYouMean(const std::string& key, const std::vector<std::string>& candidates) {
+  const std::string best = closestName(key, candidates);
+  return best.empty() ? "" : " (did you mean '" + best + "'?)";
+}
+
 }  // namespace bioloco

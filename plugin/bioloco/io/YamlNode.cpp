@@ -34,17 +34,6 @@ std::string formatDouble(double x) {
   return os.str();
 }
 
-
-std::string suggestion(const std::string& key, const std::vector<std::string>& candidates) {
-  std::string best;
-  std::size_t bestDistance = 3;  // suggest only close matches
-  for (const auto& c : candidates) {
-    const std::size_t d = editDistance(key, c);
-    if (d < bestDistance) bestDistance = d, best = c;
-  }
-  return best.empty() ? "" : " (did you mean '" + best + "'?)";
-}
-
 std::string joinKeys(const std::vector<std::string>& keys) {
   std::string s;
   for (const auto& k : keys) s += (s.empty() ? "" : ", ") + k;
@@ -115,7 +104,7 @@ std::vector<std::string> YamlNode::keys() const {
 YamlNode YamlNode::operator[](const std::string& key) const {
   if (!impl_->node.IsMap()) throw error("expected a map with key '" + key + "'");
   const YAML::Node child = impl_->node[key];
-  if (!child.IsDefined()) throw error("missing required key '" + key + "'" + suggestion(key, keys()));
+  if (!child.IsDefined()) throw error("missing required key '" + key + "'" + didYouMean(key, keys()));
   auto impl = std::make_unique<Impl>();
   impl->node = child;
   impl->file = impl_->file;
@@ -155,7 +144,7 @@ YamlNode YamlNode::atPath(const std::string& dotted) const {
         throw n.error("parameter path '" + dotted + "': no element with coordinate or name '" + seg + "'");
       n = n[pick];
     } else if (n.isMap()) {
-      if (!n.has(seg)) throw n.error("parameter path '" + dotted + "': no key '" + seg + "'" + suggestion(seg, n.keys()));
+      if (!n.has(seg)) throw n.error("parameter path '" + dotted + "': no key '" + seg + "'" + didYouMean(seg, n.keys()));
       n = n[seg];
     } else {
       throw n.error("parameter path '" + dotted + "': '" + seg + "' below a scalar");
@@ -193,12 +182,12 @@ void YamlNode::expectKeys(const std::vector<std::string>& required, const std::v
     if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
       const std::string where = formatMark(impl_->file, kv.first.Mark());
       const std::string full = impl_->path.empty() ? key : impl_->path + "." + key;
-      throw InputError(where + ": key '" + full + "': unknown key" + suggestion(key, allowed) +
+      throw InputError(where + ": key '" + full + "': unknown key" + didYouMean(key, allowed) +
                        "; allowed keys: " + joinKeys(allowed));
     }
   }
   for (const auto& key : required)
-    if (!impl_->node[key].IsDefined()) throw error("missing required key '" + key + "'" + suggestion(key, keys()));
+    if (!impl_->node[key].IsDefined()) throw error("missing required key '" + key + "'" + didYouMean(key, keys()));
 }
 
 void YamlNode::expectFormat(const std::string& expected) const {
@@ -267,7 +256,7 @@ std::string YamlNode::getChoice(const std::string& key, const std::vector<std::s
   const YamlNode n = (*this)[key];
   const std::string s = n.asString();
   if (std::find(allowed.begin(), allowed.end(), s) == allowed.end())
-    throw n.error("unknown value '" + s + "'" + suggestion(s, allowed) + "; allowed: " + joinKeys(allowed));
+    throw n.error("unknown value '" + s + "'" + didYouMean(s, allowed) + "; allowed: " + joinKeys(allowed));
   return s;
 }
 

@@ -1,9 +1,12 @@
 #include "bioloco/core/Units.h"
 #include "bioloco/model/ModelDescription.h"
 
+#include <cmath>
 #include <filesystem>
 #include <set>
 
+#include "bioloco/core/NumberFormat.h"
+#include "bioloco/io/EditDistance.h"
 #include "bioloco/io/InputError.h"
 #include "bioloco/io/YamlNode.h"
 
@@ -381,6 +384,48 @@ const CoordinateDescription* ModelDescription::findCoordinate(const std::string&
   for (const auto& c : coordinates)
     if (c.name == n) return &c;
   return nullptr;
+}
+
+std::vector<std::string> mtuNames(const ModelDescription& d) {
+  std::vector<std::string> names;
+  for (const LegDescription& leg : d.legs)
+    for (const std::string& type : leg.muscles) names.push_back(type + leg.suffix);
+  return names;
+}
+
+MusculotendonParameters mtuParameters(const ModelDescription& d, const std::string& mtu) {
+  if (const auto it = d.mtu_overrides.find(mtu); it != d.mtu_overrides.end()) return it->second;
+  for (const LegDescription& leg : d.legs)
+    for (const std::string& type : leg.muscles)
+      if (type + leg.suffix == mtu) {
+        MusculotendonParameters p = d.muscle_set.get(type);
+        p.name = mtu;
+        return p;
+      }
+  const std::vector<std::string> names = mtuNames(d);
+  std::string known;
+  for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+  throw InputError("model '" + d.name + "': no MTU '" + mtu + "'" + didYouMean(mtu, names) +
+                   "; MTUs: " + (known.empty() ? "(none)" : known));
+}
+
+void setMtuParameters(ModelDescription* d, const MusculotendonParameters& p) {
+  mtuParameters(*d, p.name);  // an unknown name is an InputError
+  auto check = [&](const char* field, double v, bool ok) {
+    if (!ok || !std::isfinite(v))
+      throw InputError("model '" + d->name + "': MTU '" + p.name + "': " + field + " " + formatDoubleExact(v) +
+                       " is out of range");
+  };
+  check("max_isometric_force_N (> 0)", p.max_isometric_force_N, p.max_isometric_force_N > 0);
+  check("optimal_fiber_length_m (> 0)", p.optimal_fiber_length_m, p.optimal_fiber_length_m > 0);
+  check("tendon_slack_length_m (> 0)", p.tendon_slack_length_m, p.tendon_slack_length_m > 0);
+  check("max_contraction_velocity_lopt_per_s (> 0)", p.max_contraction_velocity_lopt_per_s,
+        p.max_contraction_velocity_lopt_per_s > 0);
+  check("activation_time_constant_s (> 0)", p.activation_time_constant_s, p.activation_time_constant_s > 0);
+  check("min_excitation (in [0, 0.5])", p.min_excitation, p.min_excitation >= 0 && p.min_excitation <= 0.5);
+  check("slow_twitch_fraction (in [0, 1])", p.slow_twitch_fraction, p.slow_twitch_fraction >= 0 && p.slow_twitch_fraction <= 1);
+  check("mass_kg (>= 0; 0: derived from F0 and l_opt)", p.mass_kg, p.mass_kg >= 0);
+  d->mtu_overrides[p.name] = p;
 }
 
 void applyMuscleStrength(const YamlNode& s, ModelDescription* d) {

@@ -156,6 +156,10 @@ struct ModelDescription {
   std::optional<GaitDescription> gait;            ///< the `gait:` block, if any
   /** Default pose: coordinate name → value (inner angle in rad, or m). Unlisted coordinates keep q = 0. */
   std::map<std::string, double> default_pose;
+  /** Parameters of single MTUs (key: the MTU name, type + leg suffix, e.g. "SOL_r") that replace their muscle-set
+   *  type's for that MTU only. No file key sets them: code does (setMtuParameters, e.g. the Python module's
+   *  `model.muscles["SOL_r"].max_isometric_force = ...`). Empty for a model read from a file. */
+  std::map<std::string, MusculotendonParameters> mtu_overrides;
 
   double totalMass() const;
   const BodyDescription* findBody(const std::string& name) const;
@@ -166,6 +170,18 @@ struct ModelDescription {
  *  paper's weakness experiments (§6). `map` is e.g. `{HAM: 0.25}`, as the model file's `muscles: strength:` and a
  *  scenario's `strength:`; factors multiply. InputError naming the key for an unknown type or a bad factor. */
 void applyMuscleStrength(const YamlNode& map, ModelDescription* model);
+
+/** The model's MTU names (muscle-set type + leg suffix, e.g. "SOL_r"), in the order the model builds them: leg by
+ *  leg, each in its `muscles:` order. */
+std::vector<std::string> mtuNames(const ModelDescription& model);
+/** The parameters MTU `mtu` is built with: its muscle-set type's, named `mtu`, or its entry of `mtu_overrides`.
+ *  InputError "model 'NAME': no MTU 'X' (did you mean 'Y'?); MTUs: ..." for an unknown name. */
+MusculotendonParameters mtuParameters(const ModelDescription& model, const std::string& mtu);
+/** Sets the parameters of one MTU (`parameters.name`, e.g. "SOL_r"; its leg's other MTUs and the other leg keep
+ *  theirs): stored in `mtu_overrides`. InputError as mtuParameters for an unknown name, and for a value the
+ *  muscle-set loader would refuse (F0, l_opt, l_slack, v_max, τ > 0; min excitation in [0, 0.5]; slow-twitch
+ *  fraction in [0, 1]; mass ≥ 0), naming the MTU and the field. */
+void setMtuParameters(ModelDescription* model, const MusculotendonParameters& parameters);
 
 /** Loads and validates a model file; the muscle set path is relative to the model file's folder. Unknown or
  *  missing keys, wrong types, out-of-range values and dangling names throw InputError naming file, line,

@@ -94,8 +94,7 @@ MusculoskeletalModel::MusculoskeletalModel(const ModelDescription& d, const Exci
     int channel = 0;
     for (const LegDescription& leg : d.legs)
       for (const std::string& type : leg.muscles) {
-        MusculotendonParameters p = d.muscle_set.get(type);
-        p.name = type + leg.suffix;
+        const MusculotendonParameters p = mtuParameters(d, type + leg.suffix);
         std::vector<JointCoordinate> coords;
         for (const JointAttachment& j : p.joints) {
           const auto it = leg.joints.find(j.joint);

@@ -891,8 +891,13 @@ OptimizationResult ControllerOptimizer::run() {
                   failures, genWall > 0 ? lambda / genWall : 0.0,
                   duration(perGen * (maxGenerations - cp.generation)).c_str());
     log(line);
+    if (options_.on_generation && !options_.on_generation(rec)) {
+      stop = "callback";
+      log("[optimize] stopped by the per-generation callback after generation " + std::to_string(cp.generation));
+      break;
+    }
   }
-  if (cp.generation >= maxGenerations && es->shouldStop()) stop = toString(es->stopReason());
+  if (stop != "callback" && cp.generation >= maxGenerations && es->shouldStop()) stop = toString(es->stopReason());
 
   OptimizationResult r;
   r.generations = cp.generation;

@@ -103,6 +103,8 @@ GaitObjectiveTerms evaluateController(const ModelDescription& model, const Contr
  *  counts as a failure (the scenario's failure_cost). */
 using ControllerEvaluation = std::function<GaitObjectiveTerms(const Eigen::VectorXd& p, const ControllerSetup& setup)>;
 
+struct GenerationRecord;
+
 /** Options of a run (the command line). */
 struct ControllerOptimizerOptions {
   std::string out_dir;           ///< checkpoint.txt, best_controller.yaml, generations.csv (created if missing)
@@ -128,6 +130,10 @@ struct ControllerOptimizerOptions {
    *  `--resume` repeats the discarded generation from the same CMA-ES state and the run equals an uninterrupted one
    *  bit for bit. run() then returns with stop_reason "interrupted". Not owned; must outlive run(). */
   const std::atomic<bool>* stop_requested = nullptr;
+  /** Called after each generation, once its files (checkpoint included) are written, with its record; returning
+   *  false stops the run there (stop reason "callback"; the checkpoint is complete, so `resume` continues it
+   *  exactly). Unset: never stops. Called on the thread that called run(). (The Python module's `callback`.) */
+  std::function<bool(const GenerationRecord&)> on_generation;
 };
 
 /** One generation's record (generations.csv and the checkpoint). */
@@ -149,7 +155,8 @@ struct OptimizationResult {
   Eigen::VectorXd best_parameters;     ///< file units
   GaitObjectiveTerms best_terms;
   int best_generation = 0;
-  std::string stop_reason;             ///< max_generations, a CMA-ES stop rule, or "interrupted" (stop_requested)
+  std::string stop_reason;             ///< max_generations, a CMA-ES stop rule, "interrupted" (stop_requested) or
+                                       ///< "callback" (on_generation returned false)
   std::vector<GenerationRecord> history;
   std::string cmaes_state;             ///< CmaEs::serialize() at the end (bit-exact comparisons)
   double wall_time_s = 0;

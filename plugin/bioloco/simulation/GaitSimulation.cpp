@@ -84,23 +84,9 @@ class StepCounter {
 }  // namespace
 
 GaitSimulation::GaitSimulation(const std::string& modelPath, const std::string& controllerPath) {
-  const ControllerDescription controllers = loadControllerDescription(controllerPath);
+  const ControllerDescription controllers = loadControllerDescription(controllerPath);  // first: its errors first
   initial_ = controllers.initial_state;
-  const ModelDescription model = loadModelDescription(modelPath);
-  // Check the initial state's coordinate names now, with the file name in the message.
-  for (const auto& [name, v] : initial_.joints_deg)
-    if (!model.findCoordinate(name)) {
-      std::string known;
-      for (const auto& c : model.coordinates) known += (known.empty() ? "" : ", ") + c.name;
-      std::string where = controllerPath;  // FILE:LINE:COL of the key when the file says where
-      try {
-        where = YamlNode::loadFile(controllerPath)["initial_state"]["joints_deg"][name].location();
-      } catch (const std::exception&) {
-      }
-      throw InputError(where + ": key 'initial_state.joints_deg." + name + "': unknown coordinate '" + name +
-                       "' in model " + modelPath + "; known: " + known);
-    }
-  build(model, controllers);
+  build(loadModelDescription(modelPath), controllers);
 }
 
 GaitSimulation::GaitSimulation(const ModelDescription& model, const ReflexControllerParameters& controller,
@@ -115,6 +101,21 @@ GaitSimulation::GaitSimulation(const ModelDescription& model, const ControllerDe
 GaitSimulation::~GaitSimulation() = default;
 
 void GaitSimulation::build(const ModelDescription& desc, const ControllerDescription& controllers) {
+  // Check the initial state's coordinate names now, with the file name in the message.
+  for (const auto& [name, v] : initial_.joints_deg)
+    if (!desc.findCoordinate(name)) {
+      std::string known;
+      for (const auto& c : desc.coordinates) known += (known.empty() ? "" : ", ") + c.name;
+      const std::string file = controllers.file.empty() ? "controller" : controllers.file;
+      std::string where = file;  // FILE:LINE:COL of the key when the file says where
+      try {
+        if (!controllers.file.empty())
+          where = YamlNode::loadFile(controllers.file)["initial_state"]["joints_deg"][name].location();
+      } catch (const std::exception&) {
+      }
+      throw InputError(where + ": key 'initial_state.joints_deg." + name + "': unknown coordinate '" + name +
+                       "' in model " + (desc.file.empty() ? desc.name : desc.file) + "; known: " + known);
+    }
   model_ = std::make_unique<MusculoskeletalModel>(desc);
   controllers_ = std::make_unique<ControllerComposition>(*model_, controllers);
 }

@@ -28,7 +28,8 @@ class GaitSimulation {
   /** Same from parsed parameters of one reflex controller (the optimizer). */
   GaitSimulation(const ModelDescription& model, const ReflexControllerParameters& controller,
                  const GaitInitialState& initial);
-  /** Same from any controller description. */
+  /** Same from any controller description (InputError, naming the controller file's key when it has a file, for
+   *  an initial state that names a coordinate the model lacks). */
   GaitSimulation(const ModelDescription& model, const ControllerDescription& controllers);
   ~GaitSimulation();
 

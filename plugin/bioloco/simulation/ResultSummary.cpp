@@ -47,11 +47,11 @@ long long count(const YamlNode& node) {
 bool ResultSummary::has(const std::string& key) const { return std::find(keys.begin(), keys.end(), key) != keys.end(); }
 
 const std::vector<std::string>& summaryYamlKeys() {
-  static const std::vector<std::string> keys = {
-      "model", "controller", "integrator", "accuracy", "fixed_step_s", "status", "reason", "fell", "fall_time_s",
-      "simulated_time_s", "distance_m", "mean_speed_mps", "steps", "stride_time_s", "metabolic_energy_J",
-      "basal_energy_J", "mean_metabolic_rate_W", "cost_of_transport_J_per_kg_m", "limit_torque_squared_mean_N2m2",
-      "wall_time_s", "real_time_factor", "integrator_steps", "integrator_steps_attempted", "realizations"};
+  static const std::vector<std::string> keys = [] {
+    std::vector<std::string> k;
+    for (const SummaryValue& v : summaryYamlValues(ResultSummary())) k.push_back(v.key);
+    return k;
+  }();
   return keys;
 }
 
@@ -68,33 +68,54 @@ ResultSummary makeResultSummary(const SimulationSummary& run, const std::string&
   return r;
 }
 
-std::string summaryYamlText(const ResultSummary& r) {
+std::vector<SummaryValue> summaryYamlValues(const ResultSummary& r) {
+  using K = SummaryValue::Kind;
   const SimulationSummary& s = r.run;
+  auto text = [](const char* k, const std::string& v) { return SummaryValue{k, K::kText, v, 0}; };
+  auto word = [](const char* k, const std::string& v) { return SummaryValue{k, K::kWord, v, 0}; };
+  auto number = [](const char* k, double v) { return SummaryValue{k, K::kNumber, "", v}; };
+  auto count = [](const char* k, long long v) { return SummaryValue{k, K::kCount, "", static_cast<double>(v)}; };
+  return {text("model", r.model),
+          text("controller", r.controller),
+          word("integrator", toString(r.integrator)),
+          number("accuracy", r.accuracy),
+          number("fixed_step_s", r.fixed_step_s),
+          word("status", s.status),
+          text("reason", s.reason),
+          SummaryValue{"fell", K::kFlag, "", s.fell ? 1.0 : 0.0},
+          number("fall_time_s", s.fall_time_s),
+          number("simulated_time_s", s.simulated_time_s),
+          number("distance_m", s.distance_m),
+          number("mean_speed_mps", s.mean_speed_mps),
+          count("steps", s.steps),
+          number("stride_time_s", s.stride_time_s),
+          number("metabolic_energy_J", s.metabolic_energy_J),
+          number("basal_energy_J", s.basal_energy_J),
+          number("mean_metabolic_rate_W", s.mean_metabolic_rate_W),
+          number("cost_of_transport_J_per_kg_m", s.cost_of_transport_J_per_kg_m),
+          number("limit_torque_squared_mean_N2m2", s.limit_torque_squared_mean),
+          number("wall_time_s", s.wall_time_s),
+          number("real_time_factor", s.real_time_factor),
+          count("integrator_steps", s.integrator_steps),
+          count("integrator_steps_attempted", s.integrator_steps_attempted),
+          count("realizations", s.realizations)};
+}
+
+std::string summaryYamlText(const ResultSummary& r) {
   std::ostringstream y;
   y.precision(10);
-  y << "# bioloco simulate summary (written last: its presence means the run finished)\n"
-    << "model: " << quoted(r.model) << "\ncontroller: " << quoted(r.controller) << "\n"
-    << "integrator: " << toString(r.integrator) << "\naccuracy: " << r.accuracy << "\n"
-    << "fixed_step_s: " << r.fixed_step_s << "\n"
-    << "status: " << s.status << "\n"
-    << "reason: " << quoted(s.reason) << "\n"
-    << "fell: " << (s.fell ? "true" : "false") << "\n"
-    << "fall_time_s: " << s.fall_time_s << "\n"
-    << "simulated_time_s: " << s.simulated_time_s << "\n"
-    << "distance_m: " << s.distance_m << "\n"
-    << "mean_speed_mps: " << s.mean_speed_mps << "\n"
-    << "steps: " << s.steps << "\n"
-    << "stride_time_s: " << s.stride_time_s << "\n"
-    << "metabolic_energy_J: " << s.metabolic_energy_J << "\n"
-    << "basal_energy_J: " << s.basal_energy_J << "\n"
-    << "mean_metabolic_rate_W: " << s.mean_metabolic_rate_W << "\n"
-    << "cost_of_transport_J_per_kg_m: " << s.cost_of_transport_J_per_kg_m << "\n"
-    << "limit_torque_squared_mean_N2m2: " << s.limit_torque_squared_mean << "\n"
-    << "wall_time_s: " << s.wall_time_s << "\n"
-    << "real_time_factor: " << s.real_time_factor << "\n"
-    << "integrator_steps: " << s.integrator_steps << "\n"
-    << "integrator_steps_attempted: " << s.integrator_steps_attempted << "\n"
-    << "realizations: " << s.realizations << "\n";
+  y << "# bioloco simulate summary (written last: its presence means the run finished)\n";
+  for (const SummaryValue& v : summaryYamlValues(r)) {
+    y << v.key << ": ";
+    switch (v.kind) {
+      case SummaryValue::Kind::kText: y << quoted(v.text); break;
+      case SummaryValue::Kind::kWord: y << v.text; break;
+      case SummaryValue::Kind::kFlag: y << (v.number != 0 ? "true" : "false"); break;
+      case SummaryValue::Kind::kNumber: y << v.number; break;
+      case SummaryValue::Kind::kCount: y << static_cast<long long>(v.number); break;
+    }
+    y << "\n";
+  }
   return y.str();
 }
 

@@ -33,6 +33,24 @@ struct ResultSummary {
   bool has(const std::string& key) const;
 };
 
+/** One `key: value` line of summary.yaml, with the value as a number (full precision) or text. */
+struct SummaryValue {
+  enum class Kind {
+    kText,    ///< a string written double-quoted (model, controller, reason)
+    kWord,    ///< a word written as is (integrator, status)
+    kFlag,    ///< true / false (fell)
+    kNumber,  ///< a double (10 significant digits in the file)
+    kCount,   ///< an integer (steps, integrator_steps, ...)
+  };
+  std::string key;
+  Kind kind = Kind::kNumber;
+  std::string text;      ///< kText, kWord
+  double number = 0;     ///< kNumber; kFlag 0/1; kCount the count
+};
+/** Every line of summary.yaml for `summary`, in file order (summaryYamlText writes these; the Python module's
+ *  `Result.summary` dict holds them at full precision). */
+std::vector<SummaryValue> summaryYamlValues(const ResultSummary& summary);
+
 /** Every key of summary.yaml, in file order. */
 const std::vector<std::string>& summaryYamlKeys();
 

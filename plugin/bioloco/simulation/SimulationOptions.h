@@ -36,6 +36,20 @@ struct SimulationOptions {
   const std::atomic<bool>* stop_requested = nullptr;
 };
 
+/** The names a caller gives the options in its messages (the command line's flags, the Python module's keyword
+ *  arguments); by default the fields' own names. */
+struct SimulationOptionNames {
+  const char* duration = "duration_s";
+  const char* accuracy = "accuracy";
+  const char* fixed_step = "fixed_step_s";
+  const char* record_interval = "record_interval_s";
+};
+
+/** Checks every number against a finite range, so that a run cannot silently overflow or never end: duration in
+ *  [1e-3, 1e5] s, accuracy in [1e-12, 1], fixed step in [1e-6, 0.05] s, record interval 0 (summary only) or in
+ *  [1e-4, duration] s. InputError "NAME: VALUE is outside [LO, HI] UNIT" with `names`' name otherwise. */
+void checkSimulationOptions(const SimulationOptions& options, const SimulationOptionNames& names = {});
+
 /** Applies a model file's `simulation:` block (integrator, and accuracy / fixed step if given) to `options`;
  *  no-op when the model has none. Callers apply it only when the user named no integrator. */
 void applyIntegratorHint(const ModelDescription& model, SimulationOptions* options);
