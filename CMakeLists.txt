@@ -14,6 +14,7 @@ endif()
 option(BIOLOCO_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(BIOLOCO_WITH_MPI "Build MPI support into the optimizer" ON)
 option(BIOLOCO_WITH_VTK "Build VTK rendering and plots" ON)
+option(BIOLOCO_WITH_PYTHON "Build the bioloco Python module (tools/python; required unless turned off)" ON)
 
 include(GNUInstallDirs)
 
@@ -33,6 +34,33 @@ if(BIOLOCO_WITH_VTK)
   if(NOT VTK_FOUND)
     message(WARNING "VTK not found: rendering and plots are disabled")
     set(BIOLOCO_WITH_VTK OFF)
+  endif()
+endif()
+if(BIOLOCO_WITH_PYTHON)
+  # The Python module (tools/python). Debian's interpreter is the one tools/setup.sh equips with numpy and pytest;
+  # another python3 earlier on PATH (e.g. a pyenv shim) usually has neither, so it is used only when named:
+  # -DPython3_EXECUTABLE=/path/to/python3.
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter of the bioloco module and its tests")
+  endif()
+  find_package(Python3 3.9 COMPONENTS Interpreter Development.Module NumPy)
+  if(NOT Python3_FOUND)
+    message(FATAL_ERROR "The bioloco Python module needs Python 3 with its headers and NumPy (python3-dev, "
+                        "python3-numpy): run `bash tools/setup.sh` as root, or configure with -DBIOLOCO_WITH_PYTHON=OFF")
+  endif()
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 2.6 CONFIG)
+  if(NOT pybind11_FOUND)
+    message(FATAL_ERROR "pybind11 not found (Debian package pybind11-dev): run `bash tools/setup.sh` as root, or "
+                        "configure with -DBIOLOCO_WITH_PYTHON=OFF")
+  endif()
+  if(BIOLOCO_BUILD_TESTS)
+    execute_process(COMMAND ${Python3_EXECUTABLE} -c "import pytest" RESULT_VARIABLE BIOLOCO_PYTEST_MISSING
+                    OUTPUT_QUIET ERROR_QUIET)
+    if(BIOLOCO_PYTEST_MISSING)
+      message(FATAL_ERROR "${Python3_EXECUTABLE} has no pytest (Debian package python3-pytest), which the Python "
+                          "tests need: run `bash tools/setup.sh` as root")
+    endif()
   endif()
 endif()
 

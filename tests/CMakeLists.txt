@@ -17,6 +17,8 @@ add_test(NAME install_consumer
     -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
     -DWORK_DIR=${PROJECT_BINARY_DIR}/consumer_check
     -DCMAKE_GENERATOR=${CMAKE_GENERATOR}
+    "-DPYTHON_EXECUTABLE=$<$<BOOL:${BIOLOCO_WITH_PYTHON}>:${Python3_EXECUTABLE}>"
+    -DPYTHON_MODULE_DIR=${BIOLOCO_PYTHON_INSTALL_DIR}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_check.cmake)
 
 # Distributed optimization: 2 MPI ranks give the same result as 2 threads (Open MPI, --oversubscribe).
@@ -25,4 +27,14 @@ if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/optimization/mpi_matches_threads.sh
       $<TARGET_FILE:bioloco_cli> ${MPIEXEC_EXECUTABLE} ${PROJECT_BINARY_DIR}/test_output/mpi)
   set_tests_properties(optimize_mpi_matches_threads PROPERTIES TIMEOUT 300)
+endif()
+
+# The Python module's tests (tests/python, pytest): importable from the build tree, the CLI next to it to compare.
+if(BIOLOCO_WITH_PYTHON)
+  add_test(NAME python_module
+    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(python_module PROPERTIES
+    ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:bioloco_python>;BIOLOCO_CLI=$<TARGET_FILE:bioloco_cli>;PYTHONDONTWRITEBYTECODE=1"
+    TIMEOUT 300)
 endif()

@@ -17,3 +17,8 @@ foreach(src ${BIOLOCO_BENCH_SOURCES})
   target_link_libraries(${name} PRIVATE bioloco)
   target_compile_definitions(${name} PRIVATE BIOLOCO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
+
+# The `bioloco` Python module (tools/python, docs/python.md).
+if(BIOLOCO_WITH_PYTHON)
+  add_subdirectory(python)
+endif()

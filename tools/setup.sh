@@ -7,6 +7,7 @@ packages=(
   build-essential cmake ninja-build ccache pkg-config
   libsimbody-dev libeigen3-dev libceres-dev libvtk9-dev libgtest-dev libyaml-cpp-dev
   libopenmpi-dev openmpi-bin xvfb xauth
+  python3-dev pybind11-dev python3-numpy python3-pytest
 )
 
 missing=()

@@ -22,3 +22,15 @@ endif()
 if(NOT out MATCHES "consumer ok")
   message(FATAL_ERROR "the consumer program did not report success")
 endif()
+
+# The installed Python module imports from its install folder and loads the installed library next to it.
+if(PYTHON_EXECUTABLE)
+  set(module_dir ${WORK_DIR}/prefix/${PYTHON_MODULE_DIR})
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${module_dir} ${PYTHON_EXECUTABLE} -c
+    "import bioloco, os; print('python module', bioloco.__file__); assert bioloco.__file__.startswith('${module_dir}'); m = bioloco.Model('${CONSUMER_SOURCE_DIR}/../../models/gh2010_walker.yaml'); print('python ok', m.total_mass_kg)"
+    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  message(STATUS "${out}${err}")
+  if(NOT rc EQUAL 0 OR NOT out MATCHES "python ok")
+    message(FATAL_ERROR "the installed Python module did not import (${rc})")
+  endif()
+endif()
