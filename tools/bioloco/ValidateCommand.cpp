@@ -43,9 +43,8 @@ int runValidate(int argc, char** argv) {
   o.reference = cl.get("--reference", "auto");
   o.reference_dir = cl.get("--reference-dir", "");
   o.cycles.transient_s = cl.getDouble("--transient", o.cycles.transient_s);
-  const std::string strikes = cl.get("--strikes", "grf");
-  if (strikes != "grf" && strikes != "phase") throw InputError("--strikes: expected grf or phase, not '" + strikes + "'");
-  o.cycles.source = strikes == "grf" ? StrikeSource::Grf : StrikeSource::Phase;
+  const ValidationOptionNames names = {"--strikes", "--sd-floor", "--transient", "--mass"};
+  o.cycles.source = parseStrikeSource(cl.get("--strikes", "grf"), names);
   if (cl.has("--sd-floor")) {
     const std::string v = cl.get("--sd-floor", "");
     const auto comma = v.find(',');
@@ -59,12 +58,10 @@ int runValidate(int argc, char** argv) {
   }
   o.score.angle_sd_floor_deg = cl.getDouble("--sd-floor-angle", o.score.angle_sd_floor_deg);
   o.score.moment_sd_floor_Nm_per_kg = cl.getDouble("--sd-floor-moment", o.score.moment_sd_floor_Nm_per_kg);
-  if (!(o.score.angle_sd_floor_deg >= 0) || !(o.score.moment_sd_floor_Nm_per_kg >= 0) || !(o.cycles.transient_s >= 0))
-    throw InputError("--sd-floor values and --transient must be >= 0");
   o.score.align = cl.has("--align");
   o.net_moments = !cl.has("--muscle-moments");
   o.mass_kg = cl.getDouble("--mass", 0.0);
-  if (o.mass_kg < 0) throw InputError("--mass must be > 0");
+  checkValidationOptions(o, names);
   o.plots = !cl.has("--no-plots");
 
   ValidationBatch batch = validateResults(cl.positional(), o);

@@ -649,17 +649,13 @@ PYBIND11_MODULE(bioloco, m) {
         o.reference = reference;
         o.reference_dir = reference_dir;
         o.cycles.transient_s = transient;
-        if (strikes != "grf" && strikes != "phase")
-          throw InputError("strikes: expected grf or phase, not '" + strikes + "'");
-        o.cycles.source = strikes == "grf" ? StrikeSource::Grf : StrikeSource::Phase;
+        o.cycles.source = parseStrikeSource(strikes);
         o.score.angle_sd_floor_deg = sd_floor_angle;
         o.score.moment_sd_floor_Nm_per_kg = sd_floor_moment;
-        if (!(o.score.angle_sd_floor_deg >= 0) || !(o.score.moment_sd_floor_Nm_per_kg >= 0) || !(transient >= 0))
-          throw InputError("sd_floor values and transient must be >= 0");
         o.score.align = align;
         o.net_moments = !muscle_moments;
         o.mass_kg = mass.value_or(0.0);
-        if (o.mass_kg < 0) throw InputError("mass must be > 0");
+        checkValidationOptions(o, {"strikes", "sd_floor_angle/sd_floor_moment", "transient", "mass"});
         o.plots = plots;
         py::list items = py::isinstance<py::str>(results) || py::isinstance<Result>(results)
                              ? py::list(py::make_tuple(results))

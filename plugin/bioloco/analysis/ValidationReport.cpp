@@ -136,6 +136,18 @@ CsvTable validationCyclesTable(const ResultValidation& r) {
   return t;
 }
 
+StrikeSource parseStrikeSource(const std::string& name, const ValidationOptionNames& names) {
+  if (name == "grf") return StrikeSource::Grf;
+  if (name == "phase") return StrikeSource::Phase;
+  throw InputError(std::string(names.strikes) + ": expected grf or phase, not '" + name + "'");
+}
+
+void checkValidationOptions(const ValidationOptions& o, const ValidationOptionNames& names) {
+  if (!(o.score.angle_sd_floor_deg >= 0) || !(o.score.moment_sd_floor_Nm_per_kg >= 0) || !(o.cycles.transient_s >= 0))
+    throw InputError(std::string(names.sd_floor) + " values and " + names.transient + " must be >= 0");
+  if (!(o.mass_kg >= 0)) throw InputError(std::string(names.mass) + " must be > 0");
+}
+
 ResultValidation validateResult(const std::string& dir, const ValidationOptions& o) {
   GaitResultOptions load;
   load.load_model = !(o.mass_kg > 0);  // the body mass comes from the model unless given

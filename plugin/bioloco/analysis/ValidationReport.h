@@ -38,6 +38,19 @@ struct ValidationOptions {
   double run_flight_fraction = 0.02;  ///< auto: a result with more flight (both feet unloaded) is running
 };
 
+/** The names a caller gives the options in its messages (the command's flags, the Python keyword arguments). */
+struct ValidationOptionNames {
+  const char* strikes = "strikes";
+  const char* sd_floor = "sd_floor";
+  const char* transient = "transient";
+  const char* mass = "mass";
+};
+/** The strike source called `name` ("grf" or "phase"); InputError "STRIKES: expected grf or phase, not 'X'". */
+StrikeSource parseStrikeSource(const std::string& name, const ValidationOptionNames& names = {});
+/** Checks what `bioloco validate` checks: SD floors and the transient ≥ 0 (s), the mass ≥ 0 (kg; 0 = the model's).
+ *  InputError "SD_FLOOR values and TRANSIENT must be >= 0", "MASS must be > 0" with `names`' names. */
+void checkValidationOptions(const ValidationOptions& options, const ValidationOptionNames& names = {});
+
 struct ResultValidation {
   std::string name, dir, model;
   double mean_speed_mps = 0, mass_kg = 0, flight_fraction = 0, cycle_duration_s = 0;
