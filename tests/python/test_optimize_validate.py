@@ -79,6 +79,15 @@ def test_validate_scores_equal_the_cli_table(tmp_path):
     # In memory (no folder): the same scores to the CSV's 9 digits.
     mem = bioloco.validate(r).scores[0]
     assert mem["angle_average"] == pytest.approx(scores["angle_average"], rel=1e-5)
+    # A batch goes on past a folder without a complete cycle, as the command does.
+    short = tmp_path / "short"
+    bioloco.simulate(bioloco.Model(MODEL), bioloco.Controller.load(CONTROLLER), duration=1, out=str(short))
+    batch = bioloco.validate([str(result), str(short)])
+    assert [s["result"] for s in batch.scores] == ["walk"] and batch.skipped[0][0] == str(short)
+    with pytest.raises(bioloco.InputError, match="strikes: expected grf or phase, not 'heel'"):
+        bioloco.validate(str(result), strikes="heel")
+    with pytest.raises(bioloco.InputError, match="must be >= 0"):
+        bioloco.validate(str(result), transient=-1)
 
 
 def test_metabolic_rates_equal_the_cli(tmp_path):
@@ -130,3 +139,22 @@ def test_ctrl_c_stops_a_long_simulation_with_a_partial_record(tmp_path):
     assert p.returncode != 0 and "KeyboardInterrupt" in err, err
     summary = read_summary_yaml(out / "summary.yaml")
     assert summary["status"] == "interrupted" and 0 < summary["simulated_time_s"] < 3000
+
+
+def test_ctrl_c_stops_an_optimization_and_keeps_its_last_checkpoint(tmp_path):
+    scenario, out = tiny_scenario(tmp_path), tmp_path / "opt"
+    code = (f"import bioloco\n"
+            f"def cb(g, best, median, sigma):\n"
+            f"    print('generation', g, flush=True)\n"
+            f"bioloco.optimize('{scenario}', out='{out}', threads=1, callback=cb)\n")
+    p = subprocess.Popen([sys.executable, "-c", code], cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                         text=True)
+    assert p.stdout.readline().split() == ["generation", "1"]  # one complete generation, then Ctrl-C
+    p.send_signal(signal.SIGINT)
+    _, err = p.communicate(timeout=30)
+    assert p.returncode != 0 and "KeyboardInterrupt" in err, err
+    assert "interrupted" in err  # the optimizer's own log line (stderr)
+    done = int(next(l for l in (out / "checkpoint.txt").read_text().splitlines() if l.startswith("generation ")).split()[1])
+    assert 1 <= done < 50
+    r = bioloco.optimize(scenario, out=str(out), resume=True, max_generations=done + 1)
+    assert r["generations"] == done + 1 and r["stop_reason"] == "max_generations"
