@@ -87,7 +87,7 @@ def test_simulate_gives_the_summary_and_time_series_of_bioloco_simulate(tmp_path
         else:
             assert cli[key] == value, key
     assert compared >= 15
-    r.save(str(py_dir))
+    r.save(py_dir)  # str or os.PathLike, as every path argument
     strip = lambda p: [l for l in p.read_text().splitlines() if not l.startswith(("wall_time_s", "real_time_factor"))]
     assert strip(py_dir / "summary.yaml") == strip(cli_dir / "summary.yaml")
     assert (py_dir / "timeseries.csv").read_bytes() == (cli_dir / "timeseries.csv").read_bytes()

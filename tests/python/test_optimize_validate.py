@@ -56,10 +56,17 @@ def test_optimize_stops_when_the_callback_says_so_and_resumes(tmp_path):
     assert r3["generations"] == 3 and r3["stop_reason"] == "max_generations"
     assert [h["best_cost"] for h in r3["history"][:2]] == [h["best_cost"] for h in r["history"]]
 
+    def failing(generation, best, median, sigma):
+        raise ValueError("stop here")
+
+    with pytest.raises(ValueError, match="stop here"):  # an exception in the callback stops the run, re-raised
+        bioloco.optimize(scenario, out=str(tmp_path / "opt2"), callback=failing)
+    assert (tmp_path / "opt2" / "checkpoint.txt").exists()
+
 
 def test_validate_scores_equal_the_cli_table(tmp_path):
     result = tmp_path / "walk"
-    r = bioloco.simulate(bioloco.Model(MODEL), bioloco.Controller.load(CONTROLLER), duration=9, out=str(result))
+    r = bioloco.simulate(bioloco.Model(ROOT / MODEL), bioloco.Controller.load(CONTROLLER), duration=9, out=result)
     assert r.dir == str(result)
     run_cli("validate", result, "--reference", "auto", "--report", tmp_path / "report", "--no-plots")
     v = bioloco.validate([str(result)], reference="auto", report=str(tmp_path / "py_report"))
@@ -85,7 +92,7 @@ def test_validate_scores_equal_the_cli_table(tmp_path):
     batch = bioloco.validate([str(result), str(short)])
     assert [s["result"] for s in batch.scores] == ["walk"] and batch.skipped[0][0] == str(short)
     with pytest.raises(bioloco.InputError, match="strikes: expected grf or phase, not 'heel'"):
-        bioloco.validate(str(result), strikes="heel")
+        bioloco.validate(result, strikes="heel")
     with pytest.raises(bioloco.InputError, match="must be >= 0"):
         bioloco.validate(str(result), transient=-1)
 

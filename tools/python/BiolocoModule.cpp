@@ -7,7 +7,9 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -37,6 +39,8 @@
 #include "bioloco/simulation/ResultSummary.h"
 
 namespace py = pybind11;
+/** Path arguments accept str and os.PathLike (pathlib.Path); the library takes them as strings. */
+using Path = std::filesystem::path;
 
 namespace bioloco::python {
 
@@ -359,7 +363,7 @@ PYBIND11_MODULE(bioloco, m) {
   py::class_<Model, std::shared_ptr<Model>>(m, "Model",
                                             "A model file (docs/model_format.md) as data: bodies, coordinates and MTUs "
                                             "readable and settable; simulate() builds it.")
-      .def(py::init([](const std::string& path) { return std::make_shared<Model>(Model{loadModelDescription(path)}); }),
+      .def(py::init([](const Path& path) { return std::make_shared<Model>(Model{loadModelDescription(path.string())}); }),
            py::arg("path"), "Loads and checks a model file (bioloco.InputError naming file:line:column: key).")
       .def_property_readonly("name", [](const Model& x) { return x.description.name; })
       .def_property_readonly("file", [](const Model& x) { return x.description.file; })
@@ -405,10 +409,10 @@ PYBIND11_MODULE(bioloco, m) {
                          "_deg names).")
       .def_static(
           "load",
-          [](const std::string& path) {
+          [](const Path& path) {
             Controller c;
-            c.file = path;
-            c.description = loadControllerDescription(path, &c.setup);
+            c.file = path.string();
+            c.description = loadControllerDescription(c.file, &c.setup);
             return c;
           },
           py::arg("path"), "Loads a reflex controller or a composition file (bioloco.InputError on bad input).")
@@ -463,11 +467,11 @@ PYBIND11_MODULE(bioloco, m) {
            py::arg("name"), "(min, max) the loader accepts, file units")
       .def(
           "save",
-          [](Controller& c, const std::string& path, const py::dict& provenance, const std::string& comment) {
+          [](Controller& c, const Path& path, const py::dict& provenance, const std::string& comment) {
             std::vector<ProvenanceEntry> p = {{"tool", "bioloco Python module (Controller.save)", {}},
                                               {"derived_from", c.file, {}}};
             for (const auto& e : provenanceOf(provenance)) p.push_back(e);
-            writeFileAtomically(path, writeControllerYaml(c.reflex(), p, comment));
+            writeFileAtomically(path.string(), writeControllerYaml(c.reflex(), p, comment));
           },
           py::arg("path"), py::arg("provenance") = py::dict(), py::arg("comment") = "",
           "Writes a complete controller file (ControllerFileWriter: reads back to identical values) with a "
@@ -493,7 +497,7 @@ PYBIND11_MODULE(bioloco, m) {
                                return r.timeseries ? r.timeseries->columns() : std::vector<std::string>();
                              })
       .def_property_readonly("dir", [](const Result& r) { return r.dir; }, "the folder it was saved to, or ''")
-      .def("save", &Result::save, py::arg("dir"),
+      .def("save", [](Result& r, const Path& dir) { r.save(dir.string()); }, py::arg("dir"),
            "Writes DIR/timeseries.csv and, last, DIR/summary.yaml as `bioloco simulate --out DIR` does.")
       .def("__repr__", [](const Result& r) {
         return "<bioloco.Result " + r.summary.run.status + ": " + std::to_string(r.summary.run.simulated_time_s) +
@@ -504,7 +508,7 @@ PYBIND11_MODULE(bioloco, m) {
       "simulate",
       [](const Model& model, const Controller& controller, double duration, std::optional<std::string> integrator,
          std::optional<double> accuracy, std::optional<double> fixed_step, double record_every, bool stop_on_fall,
-         std::optional<std::string> out) {
+         std::optional<Path> out) {
         SimulationOptions o;  // as `bioloco simulate` fills it
         o.duration_s = duration;
         if (integrator && !parseIntegratorKind(*integrator, &o.integrator))
@@ -529,7 +533,7 @@ PYBIND11_MODULE(bioloco, m) {
               const SimulationSummary s = sim.run(o, o.record_interval_s > 0 ? &ts : nullptr);
               if (o.record_interval_s > 0) r.timeseries = std::move(ts);
               r.summary = makeResultSummary(s, desc.file, controllerFile, o);
-              if (out) r.save(*out);  // also an interrupted run's partial record
+              if (out) r.save(out->string());  // also an interrupted run's partial record
               return r;
             },
             &stop);
@@ -546,16 +550,16 @@ PYBIND11_MODULE(bioloco, m) {
   // ---- optimize ----
   m.def(
       "optimize",
-      [](const std::string& scenario_path, const std::string& out, int threads, bool resume,
+      [](const Path& scenario_path, const Path& out, int threads, bool resume,
          std::optional<int> max_generations, std::optional<py::function> callback) {
         ControllerOptimizerOptions o;  // as `bioloco optimize` fills it
-        o.out_dir = out;
+        o.out_dir = out.string();
         o.threads = threads;
         o.resume = resume;
         o.max_generations = max_generations.value_or(-1);
         if (o.threads < 0) throw InputError("threads must be >= 0");
         if (max_generations && *max_generations < 0) throw InputError("max_generations must be >= 0");
-        OptimizationScenario scenario = loadOptimizationScenario(scenario_path);
+        OptimizationScenario scenario = loadOptimizationScenario(scenario_path.string());
         std::exception_ptr callbackError;
         if (callback)
           o.on_generation = [&](const GenerationRecord& g) {
@@ -598,7 +602,7 @@ PYBIND11_MODULE(bioloco, m) {
           history.append(h);
         }
         d["history"] = history;
-        d["best_controller"] = (std::filesystem::path(out) / "best_controller.yaml").string();
+        d["best_controller"] = (out / "best_controller.yaml").string();
         return d;
       },
       py::arg("scenario"), py::kw_only(), py::arg("out"), py::arg("threads") = 1, py::arg("resume") = false,
@@ -643,7 +647,7 @@ PYBIND11_MODULE(bioloco, m) {
       "validate",
       [](const py::object& results, const std::string& reference, const std::string& reference_dir, double transient,
          const std::string& strikes, double sd_floor_angle, double sd_floor_moment, bool align, bool muscle_moments,
-         std::optional<double> mass, std::optional<std::string> report, bool plots) {
+         std::optional<double> mass, std::optional<Path> report, bool plots) {
         Validation v;
         ValidationOptions& o = v.options;  // as `bioloco validate` fills it
         o.reference = reference;
@@ -657,7 +661,8 @@ PYBIND11_MODULE(bioloco, m) {
         o.mass_kg = mass.value_or(0.0);
         checkValidationOptions(o, {"strikes", "sd_floor_angle/sd_floor_moment", "transient", "mass"});
         o.plots = plots;
-        py::list items = py::isinstance<py::str>(results) || py::isinstance<Result>(results)
+        py::list items = py::isinstance<py::str>(results) || py::isinstance<Result>(results) ||
+                                 py::hasattr(results, "__fspath__")
                              ? py::list(py::make_tuple(results))
                              : py::list(results);
         std::vector<std::string> dirs;
@@ -681,7 +686,7 @@ PYBIND11_MODULE(bioloco, m) {
           }
           for (const auto& [g, name] : inMemory) v.results.push_back(validateGaitResult(g, name, o));
           if (report) {
-            const ReportOutput ro = writeValidationReport(v.results, o, *report, v.skipped);
+            const ReportOutput ro = writeValidationReport(v.results, o, report->string(), v.skipped);
             v.report_files = ro.files;
             v.warnings = ro.warnings;
           }
@@ -701,7 +706,7 @@ PYBIND11_MODULE(bioloco, m) {
   // ---- muscles ----
   m.def(
       "mtu_experiment",
-      [](const py::object& muscle_set, std::optional<std::vector<std::string>> muscles, std::optional<std::string> out) {
+      [](const py::object& muscle_set, std::optional<std::vector<std::string>> muscles, std::optional<Path> out) {
         MuscleSet set;
         std::string name;
         if (py::isinstance<Model>(muscle_set)) {
@@ -717,7 +722,7 @@ PYBIND11_MODULE(bioloco, m) {
         {
           py::gil_scoped_release release;
           b = runExperimentBattery(set, name, o);
-          if (out) writeExperimentBattery(b, *out);
+          if (out) writeExperimentBattery(b, out->string());
         }
         py::dict d;
         d["activation_step"] = tableToDict(b.activation_step);
