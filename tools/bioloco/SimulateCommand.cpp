@@ -45,8 +45,7 @@ int runSimulate(int argc, char** argv) {
   const std::string model = cl.positional()[0], controller = cl.require("--controller"), out = cl.require("--out");
   SimulationOptions o;
   o.duration_s = cl.getDouble("--duration", o.duration_s);
-  if (cl.has("--integrator") && !parseIntegratorKind(cl.get("--integrator", ""), &o.integrator))
-    throw InputError("--integrator: unknown '" + cl.get("--integrator", "") + "' (" + integratorKindNames() + ")");
+  if (cl.has("--integrator")) setIntegratorByName(cl.get("--integrator", ""), &o, "--integrator");
   const GaitSimulation sim(model, controller);
   // No --integrator: the model file's recommendation (e.g. a stiff model's error-controlled integrator), if any.
   if (!cl.has("--integrator")) applyIntegratorHint(sim.model().getDescription(), &o);

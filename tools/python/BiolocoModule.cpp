@@ -511,9 +511,8 @@ PYBIND11_MODULE(bioloco, m) {
          std::optional<Path> out) {
         SimulationOptions o;  // as `bioloco simulate` fills it
         o.duration_s = duration;
-        if (integrator && !parseIntegratorKind(*integrator, &o.integrator))
-          throw InputError("integrator: unknown '" + *integrator + "' (" + integratorKindNames() + ")");
-        if (!integrator) applyIntegratorHint(model.description, &o);
+        if (integrator) setIntegratorByName(*integrator, &o);
+        else applyIntegratorHint(model.description, &o);  // none named: the model file's recommendation
         if (accuracy) o.accuracy = *accuracy;
         if (fixed_step) o.fixed_step_s = *fixed_step;
         o.record_interval_s = record_every;

@@ -20,6 +20,11 @@ void checkSimulationOptions(const SimulationOptions& o, const SimulationOptionNa
     inRange(names.record_interval, o.record_interval_s, 1e-4, o.duration_s, "s (or 0: summary only)");
 }
 
+void setIntegratorByName(const std::string& name, SimulationOptions* o, const char* option) {
+  if (!parseIntegratorKind(name, &o->integrator))
+    throw InputError(std::string(option) + ": unknown '" + name + "' (" + integratorKindNames() + ")");
+}
+
 void applyIntegratorHint(const ModelDescription& model, SimulationOptions* o) {
   if (!model.integrator_hint) return;
   o->integrator = model.integrator_hint->integrator;

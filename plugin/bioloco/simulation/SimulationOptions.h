@@ -1,6 +1,7 @@
 #pragma once
 /** @file Options of one gait simulation (Ceres style: one struct in, defaults measured in docs/benchmarks.md). */
 #include <atomic>
+#include <string>
 
 #include "bioloco/core/IntegratorKind.h"
 #include "bioloco/model/ModelDescription.h"
@@ -49,6 +50,10 @@ struct SimulationOptionNames {
  *  [1e-3, 1e5] s, accuracy in [1e-12, 1], fixed step in [1e-6, 0.05] s, record interval 0 (summary only) or in
  *  [1e-4, duration] s. InputError "NAME: VALUE is outside [LO, HI] UNIT" with `names`' name otherwise. */
 void checkSimulationOptions(const SimulationOptions& options, const SimulationOptionNames& names = {});
+
+/** Sets `options->integrator` to the integrator called `name` (IntegratorKind.h); InputError "OPTION: unknown 'NAME'
+ *  (rkm, rk3, ...)" for any other name, `option` being the caller's name for it (`--integrator`, `integrator`). */
+void setIntegratorByName(const std::string& name, SimulationOptions* options, const char* option = "integrator");
 
 /** Applies a model file's `simulation:` block (integrator, and accuracy / fixed step if given) to `options`;
  *  no-op when the model has none. Callers apply it only when the user named no integrator. */
