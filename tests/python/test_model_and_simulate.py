@@ -118,3 +118,29 @@ def test_an_error_in_a_file_names_file_line_and_key_as_the_cli_does(tmp_path):
     assert re.match(rf"{re.escape(str(bad))}:{n + 1}:\d+: key 'stance.G_SOL'", message), message
     cli = run_cli("simulate", MODEL, "--controller", bad, "--out", tmp_path / "out", expect=2)
     assert message in cli.stderr
+
+
+def test_the_gil_is_released_while_the_simulation_runs():
+    import threading
+    import time
+    m, c = bioloco.Model(MODEL), bioloco.Controller.load(CONTROLLER)
+    stamps, running = [], [True]
+
+    def tick():
+        while running[0]:
+            stamps.append(time.monotonic())
+            time.sleep(0.001)
+
+    t = threading.Thread(target=tick)
+    t.start()
+    try:
+        t0 = time.monotonic()
+        bioloco.simulate(m, c, duration=6, record_every=0)
+        t1 = time.monotonic()
+    finally:
+        running[0] = False
+        t.join()
+    during = [s for s in stamps if t0 <= s <= t1]
+    gaps = [b - a for a, b in zip(during, during[1:])] or [t1 - t0]
+    # Held throughout, the GIL would stop the other thread for the whole run; released, it ticks on.
+    assert len(during) > 10 and max(gaps) < 0.5 * (t1 - t0), (len(during), max(gaps), t1 - t0)

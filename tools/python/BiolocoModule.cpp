@@ -744,10 +744,17 @@ PYBIND11_MODULE(bioloco, m) {
         if (!metabolicPresetFromName(model, &options))
           throw InputError("model: unknown model '" + model + "' (paper, opensim_bhargava2004, umberger2010)");
         const MetabolicEnergyModel met(options);
-        if (py::isinstance<py::dict>(states))
-          return tableToDict(metabolicRatesTable(met, dictToTable(states.cast<py::dict>()), "states"));
-        const std::string path = py::str(py::module_::import("os").attr("fspath")(states));
-        return tableToDict(metabolicRatesTable(met, CsvTable::read(path), path));
+        const bool inMemory = py::isinstance<py::dict>(states);
+        const std::string source =
+            inMemory ? "states" : std::string(py::str(py::module_::import("os").attr("fspath")(states)));
+        std::optional<CsvTable> in, rates;
+        if (inMemory) in.emplace(dictToTable(states.cast<py::dict>()));
+        {
+          py::gil_scoped_release release;
+          if (!in) in.emplace(CsvTable::read(source));
+          rates.emplace(metabolicRatesTable(met, *in, source));
+        }
+        return tableToDict(*rates);
       },
       py::arg("states"), py::kw_only(), py::arg("model") = "paper",
       "Metabolic rates of given muscle states, as `bioloco metabolics`: states is {column: array} or a CSV path "
