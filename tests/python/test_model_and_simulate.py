@@ -97,8 +97,8 @@ def test_simulate_gives_the_summary_and_time_series_of_bioloco_simulate(tmp_path
 
 def test_simulate_options_are_checked_with_their_python_names():
     m, c = bioloco.Model(MODEL), bioloco.Controller.load(CONTROLLER)
-    with pytest.raises(bioloco.InputError, match=r"^duration: 1000000 is outside \[0.001, 100000\] s"):
-        bioloco.simulate(m, c, duration=1e6)
+    with pytest.raises(bioloco.InputError, match=r"^duration: 10000000 is outside \[0.001, 1000000\] s"):
+        bioloco.simulate(m, c, duration=1e7)
     with pytest.raises(bioloco.InputError, match="integrator: unknown 'euler'"):
         bioloco.simulate(m, c, duration=1, integrator="euler")
     r = bioloco.simulate(m, c, duration=0.5, integrator="see2", accuracy=1e-3, record_every=0)

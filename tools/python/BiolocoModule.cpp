@@ -508,7 +508,7 @@ PYBIND11_MODULE(bioloco, m) {
       "simulate",
       [](const Model& model, const Controller& controller, double duration, std::optional<std::string> integrator,
          std::optional<double> accuracy, std::optional<double> fixed_step, double record_every, bool stop_on_fall,
-         std::optional<Path> out) {
+         std::optional<double> max_wall_time, std::optional<Path> out) {
         SimulationOptions o;  // as `bioloco simulate` fills it
         o.duration_s = duration;
         if (integrator) setIntegratorByName(*integrator, &o);
@@ -517,7 +517,8 @@ PYBIND11_MODULE(bioloco, m) {
         if (fixed_step) o.fixed_step_s = *fixed_step;
         o.record_interval_s = record_every;
         o.stop_on_fall = stop_on_fall;
-        checkSimulationOptions(o, {"duration", "accuracy", "fixed_step", "record_every"});
+        o.max_wall_time_s = max_wall_time.value_or(0.0);
+        checkSimulationArguments(o, {"duration", "accuracy", "fixed_step", "record_every", "max_wall_time"});
         std::atomic<bool> stop{false};
         o.stop_requested = &stop;
         const ModelDescription desc = model.description;
@@ -526,12 +527,14 @@ PYBIND11_MODULE(bioloco, m) {
         return runInterruptible(
             [&] {
               const GaitSimulation sim(desc, controllers);
+              SimulationOptions used = o;  // the step actually taken, capped by a neural delay (in the summary)
+              used.fixed_step_s = fixedStepUsed(o, sim.controllers().maxStepSize());
               Result r;
               r.model = desc;
               CsvTable ts(sim.timeSeriesColumns());
-              const SimulationSummary s = sim.run(o, o.record_interval_s > 0 ? &ts : nullptr);
-              if (o.record_interval_s > 0) r.timeseries = std::move(ts);
-              r.summary = makeResultSummary(s, desc.file, controllerFile, o);
+              const SimulationSummary s = sim.run(used, used.record_interval_s > 0 ? &ts : nullptr);
+              if (used.record_interval_s > 0) r.timeseries = std::move(ts);
+              r.summary = makeResultSummary(s, desc.file, controllerFile, used);
               if (out) r.save(out->string());  // also an interrupted run's partial record
               return r;
             },
@@ -539,11 +542,13 @@ PYBIND11_MODULE(bioloco, m) {
       },
       py::arg("model"), py::arg("controller"), py::kw_only(), py::arg("duration") = 10.0,
       py::arg("integrator") = py::none(), py::arg("accuracy") = py::none(), py::arg("fixed_step") = py::none(),
-      py::arg("record_every") = 0.01, py::arg("stop_on_fall") = true, py::arg("out") = py::none(),
+      py::arg("record_every") = 0.01, py::arg("stop_on_fall") = true, py::arg("max_wall_time") = py::none(),
+      py::arg("out") = py::none(),
       "Simulates `model` driven by `controller` from the controller's initial state, as `bioloco simulate`. "
       "duration (s), integrator (fixed_see | see2 | rkm | rk3 | cpodes | fixed_rk2; default the model file's "
       "simulation: block, else fixed_see), accuracy (relative), fixed_step (s), record_every (s; 0: summary "
-      "only), stop_on_fall, out (a folder to write, as --out). Returns a Result. Ctrl-C stops the run at its next "
+      "only), stop_on_fall, max_wall_time (s of wall time; a longer run ends with status over_budget), out (a folder to "
+      "write, as --out). Returns a Result. Ctrl-C stops the run at its next "
       "record interval (the partial record is written to out) and raises KeyboardInterrupt.");
 
   // ---- optimize ----

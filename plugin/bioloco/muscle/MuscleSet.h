@@ -32,6 +32,11 @@ MuscleSet loadMuscleSet(const std::string& path);
 /** Same, from text (tests). */
 MuscleSet parseMuscleSet(const std::string& yaml_text, const std::string& source_name);
 
+/** Checks one MTU's numbers against the ranges the muscle-set loader accepts (F0, l_opt, l_slack, v_max, τ, minimum
+ *  excitation, slow-twitch fraction, mass); InputError "WHERE: FIELD VALUE is outside RANGE" otherwise. For
+ *  parameters set in code (ModelDescription's setMtuParameters, the Python module's `model.muscles[...]`). */
+void checkMusculotendonParameters(const MusculotendonParameters& parameters, const std::string& where);
+
 class YamlNode;
 /** Applies an `options:` block (fl_exponent, pe_scaled_by_fv, tendon_curve, fiber_damping, activation_dynamics;
  *  all optional) to

@@ -16,6 +16,7 @@
 #include "bioloco/control/ReflexControllerWiring.h"
 #include "bioloco/io/AtomicFile.h"
 #include "bioloco/io/FolderLock.h"
+#include "bioloco/io/InputFile.h"
 #include "bioloco/io/TextHash.h"
 #include "bioloco/io/InputError.h"
 #include "bioloco/io/YamlNode.h"
@@ -96,21 +97,30 @@ OptimizationScenario parse(const YamlNode& root, const std::string& base_dir) {
   }
 
   const YamlNode sim = root["simulation"];
-  sim.expectKeys({"duration_s"}, {"integrator", "accuracy", "fixed_step_s", "check_interval_s", "robust_to"});
-  s.simulation.duration_s = sim.getDouble("duration_s", Range::positive());
+  sim.expectKeys({"duration_s"}, {"integrator", "accuracy", "fixed_step_s", "check_interval_s", "robust_to",
+                                   "max_wall_time_s", "max_integrator_steps"});
+  s.simulation.duration_s = sim.getDouble("duration_s", SimulationSettingRanges::duration_s());
   auto integratorSettings = [](const YamlNode& n, SimulationOptions* o) {
     if (n.has("integrator")) {
       const YamlNode in = n["integrator"];
       if (!parseIntegratorKind(in.asString(), &o->integrator))
         throw in.error("unknown integrator '" + in.asString() + "' (" + integratorKindNames() + ")");
     }
-    o->accuracy = n.getDouble("accuracy", o->accuracy, Range::positive());
-    o->fixed_step_s = n.getDouble("fixed_step_s", o->fixed_step_s, Range::positive());
+    o->accuracy = n.getDouble("accuracy", o->accuracy, SimulationSettingRanges::accuracy());
+    o->fixed_step_s = n.getDouble("fixed_step_s", o->fixed_step_s, SimulationSettingRanges::fixed_step_s());
   };
   // No integrator named: the model file's recommendation, if any (as bioloco simulate does).
   if (!sim.has("integrator")) applyIntegratorHint(loadModelDescription(s.model_path), &s.simulation);
   integratorSettings(sim, &s.simulation);
-  s.simulation.check_interval_s = sim.getDouble("check_interval_s", s.simulation.check_interval_s, Range::positive());
+  s.simulation.check_interval_s =
+      sim.getDouble("check_interval_s", s.simulation.check_interval_s, SimulationSettingRanges::check_interval_s());
+  // Budgets of one sample (absent: none). A sample over budget gets the failure cost with the reason. The step
+  // budget is deterministic; the wall-time budget depends on the machine and its load, so a run that hits it is
+  // no longer reproducible bit for bit (docs/optimizer.md).
+  s.simulation.max_wall_time_s = sim.getDouble("max_wall_time_s", 0.0, SimulationSettingRanges::max_wall_time_s());
+  if (sim.has("max_integrator_steps"))
+    s.simulation.max_integrator_steps = static_cast<long long>(
+        sim.getDouble("max_integrator_steps", SimulationSettingRanges::max_integrator_steps()));
   s.simulation.record_interval_s = 0;
   if (sim.has("robust_to")) {
     const YamlNode list = sim["robust_to"];
@@ -131,24 +141,27 @@ OptimizationScenario parse(const YamlNode& root, const std::string& base_dir) {
                                        "w_upright", "upright_target_deg", "w_head", "effort_model", "w_heading",
                                        "heading_tolerance_deg", "w_lateral", "lateral_tolerance_m"});
   GaitObjectiveWeights& w = s.objective;
+  // Declared ranges of the objective (docs/reliability.md): weights up to 1e9, a failure cost up to 1e15 (it must
+  // stay far above any sample's cost, and finite).
+  const Range weight = Range::closed(0, 1e9);
   w.target_speed_mps = ob.getDouble("target_speed_mps", Range::closed(-10, 10));
-  w.w_speed = ob.getDouble("w_speed", w.w_speed, Range::nonNegative());
-  w.w_fall = ob.getDouble("w_fall", w.w_fall, Range::nonNegative());
+  w.w_speed = ob.getDouble("w_speed", w.w_speed, weight);
+  w.w_fall = ob.getDouble("w_fall", w.w_fall, weight);
   if (ob.has("w_effort")) {
     const YamlNode we = ob["w_effort"];
-    w.w_effort = we.asString() == "paper" ? -1.0 : we.asDouble(Range::nonNegative());
+    w.w_effort = we.asString() == "paper" ? -1.0 : we.asDouble(weight);
   }
-  w.w_M = ob.getDouble("w_M", w.w_M, Range::nonNegative());
-  w.w_L = ob.getDouble("w_L", w.w_L, Range::nonNegative());
-  w.w_R = ob.getDouble("w_R", w.w_R, Range::nonNegative());
-  w.w_cot = ob.getDouble("w_cot", w.w_cot, Range::nonNegative());
-  w.failure_cost = ob.getDouble("failure_cost", w.failure_cost, Range::positive());
-  w.w_upright = ob.getDouble("w_upright", w.w_upright, Range::nonNegative());
+  w.w_M = ob.getDouble("w_M", w.w_M, weight);
+  w.w_L = ob.getDouble("w_L", w.w_L, weight);
+  w.w_R = ob.getDouble("w_R", w.w_R, weight);
+  w.w_cot = ob.getDouble("w_cot", w.w_cot, weight);
+  w.failure_cost = ob.getDouble("failure_cost", w.failure_cost, {0, 1e15, true});
+  w.w_upright = ob.getDouble("w_upright", w.w_upright, weight);
   w.upright_target_rad = ob.getDouble("upright_target_deg", 0.0, Range::closed(-45, 45)) * kRadPerDeg;
-  w.w_head = ob.getDouble("w_head", w.w_head, Range::nonNegative());
-  w.w_heading = ob.getDouble("w_heading", w.w_heading, Range::nonNegative());
+  w.w_head = ob.getDouble("w_head", w.w_head, weight);
+  w.w_heading = ob.getDouble("w_heading", w.w_heading, weight);
   w.heading_tolerance_rad = ob.getDouble("heading_tolerance_deg", 5.0, Range::closed(0, 90)) * kRadPerDeg;
-  w.w_lateral = ob.getDouble("w_lateral", w.w_lateral, Range::nonNegative());
+  w.w_lateral = ob.getDouble("w_lateral", w.w_lateral, weight);
   w.lateral_tolerance_m = ob.getDouble("lateral_tolerance_m", w.lateral_tolerance_m, Range::closed(0, 100));
   if (ob.has("effort_model")) {
     const std::string m = ob.getChoice("effort_model", {"metabolic", "torque", "activation"});
@@ -159,13 +172,15 @@ OptimizationScenario parse(const YamlNode& root, const std::string& base_dir) {
 
   const YamlNode cm = root["cmaes"];
   cm.expectKeys({}, {"population_size", "max_generations", "seed", "sigma", "bounds"});
-  if (cm.has("population_size")) s.population_size = cm.getInt("population_size", Range::closed(2, 100000));
+  // λ beyond 10000 is no CMA-ES set-up anyone runs (IPOP restarts stop far below it) and costs hours per
+  // generation: refused, with the range in the message.
+  if (cm.has("population_size")) s.population_size = cm.getInt("population_size", Range::closed(2, 10000));
   if (cm.has("max_generations")) {
     s.max_generations = cm.getInt("max_generations", Range::closed(0, 1e9));  // 0: only to resume (run() checks)
     s.max_generations_location = cm["max_generations"].location();
   }
   if (cm.has("seed")) s.seed = static_cast<std::uint64_t>(cm.getInt("seed", Range::closed(0, 2147483647)));
-  s.sigma = cm.getDouble("sigma", s.sigma, Range::positive());
+  s.sigma = cm.getDouble("sigma", s.sigma, {0.0, 1e3, true});  // normalized: 1 = one `step` of each parameter
   if (cm.has("bounds"))
     s.bounds_handling = cm.getChoice("bounds", {"piecewise_quadratic", "reflect"}) == "reflect"
                             ? CmaEsBoundsHandling::kReflect
@@ -188,7 +203,7 @@ OptimizationScenario parse(const YamlNode& root, const std::string& base_dir) {
         if (n == f.name || other.name == f.name) throw e["name"].error("parameter '" + f.name + "' is listed twice");
     for (const auto& other : s.free)
       if (other.name == f.name) throw e["name"].error("parameter '" + f.name + "' is listed twice");
-    f.step = e.getDouble("step", Range::positive());
+    f.step = e.getDouble("step", {0, 1e6, true});  // σ_i in file units
     std::string component, path;
     if (isComponentParameter(f.name, &component, &path)) {
       // A component parameter: its range is checked when a sample's components are made; the scenario bounds it.
@@ -388,8 +403,12 @@ CmaEsOptions ControllerOptimizer::cmaesOptions() const {
 namespace {
 
 std::string simulationFingerprint(const SimulationOptions& o) {
-  return toString(o.integrator) + "/" + g17(o.accuracy) + "/" + g17(o.fixed_step_s) + "/" + g17(o.duration_s) + "/" +
-         g17(o.check_interval_s);
+  std::string f = toString(o.integrator) + "/" + g17(o.accuracy) + "/" + g17(o.fixed_step_s) + "/" +
+                  g17(o.duration_s) + "/" + g17(o.check_interval_s);
+  // The budgets change costs; only present when set, so older checkpoints (without budgets) still resume.
+  if (o.max_wall_time_s > 0) f += "/wall" + g17(o.max_wall_time_s);
+  if (o.max_integrator_steps > 0) f += "/steps" + std::to_string(o.max_integrator_steps);
+  return f;
 }
 
 }  // namespace
@@ -518,12 +537,9 @@ std::string verifiedCheckpointText(const std::string& text, const std::string& p
 }
 
 Checkpoint readCheckpoint(const std::string& path) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw InputError(path + ": cannot read the checkpoint (run without --resume to start)");
-  std::ostringstream whole;
-  whole << file.rdbuf();
+  if (!std::ifstream(path)) throw InputError(path + ": cannot read the checkpoint (run without --resume to start)");
   bool hadChecksum = false;
-  std::istringstream in(verifiedCheckpointText(whole.str(), path, &hadChecksum));
+  std::istringstream in(verifiedCheckpointText(readInputFile(path, InputFileKind::kText), path, &hadChecksum));
   auto bad = [&](const std::string& what) { return InputError(path + ": corrupt checkpoint: " + what); };
   std::string line, key;
   std::getline(in, line);

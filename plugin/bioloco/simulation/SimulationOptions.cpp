@@ -1,5 +1,6 @@
 #include "bioloco/simulation/SimulationOptions.h"
 
+#include <algorithm>
 #include <string>
 
 #include "bioloco/core/NumberFormat.h"
@@ -7,15 +8,20 @@
 
 namespace bioloco {
 
-void checkSimulationOptions(const SimulationOptions& o, const SimulationOptionNames& names) {
+void checkSimulationArguments(const SimulationOptions& o, const SimulationOptionNames& names) {
   auto inRange = [](const char* option, double v, double lo, double hi, const char* unit) {
     if (!(v >= lo && v <= hi))
       throw InputError(std::string(option) + ": " + formatDoubleExact(v) + " is outside [" + formatDoubleExact(lo) +
                        ", " + formatDoubleExact(hi) + "] " + unit);
   };
-  inRange(names.duration, o.duration_s, 1e-3, 1e5, "s");
-  inRange(names.accuracy, o.accuracy, 1e-12, 1.0, "(relative)");
-  inRange(names.fixed_step, o.fixed_step_s, 1e-6, 0.05, "s");
+  auto inRangeOf = [&](const char* option, double v, const Range& r, const char* unit) {
+    inRange(option, v, r.min, r.max, unit);
+  };
+  inRangeOf(names.duration, o.duration_s, SimulationSettingRanges::duration_s(), "s");
+  if (o.max_wall_time_s != 0)
+    inRangeOf(names.max_wall_time, o.max_wall_time_s, SimulationSettingRanges::max_wall_time_s(), "s");
+  inRangeOf(names.accuracy, o.accuracy, SimulationSettingRanges::accuracy(), "(relative)");
+  inRangeOf(names.fixed_step, o.fixed_step_s, SimulationSettingRanges::fixed_step_s(), "s");
   if (o.record_interval_s != 0)
     inRange(names.record_interval, o.record_interval_s, 1e-4, o.duration_s, "s (or 0: summary only)");
 }
@@ -31,5 +37,7 @@ void applyIntegratorHint(const ModelDescription& model, SimulationOptions* o) {
   if (model.integrator_hint->accuracy) o->accuracy = *model.integrator_hint->accuracy;
   if (model.integrator_hint->fixed_step_s) o->fixed_step_s = *model.integrator_hint->fixed_step_s;
 }
+
+double fixedStepUsed(const SimulationOptions& o, double max_step_s) { return std::min(o.fixed_step_s, max_step_s); }
 
 }  // namespace bioloco

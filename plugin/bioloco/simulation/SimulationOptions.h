@@ -1,6 +1,7 @@
 #pragma once
 /** @file Options of one gait simulation (Ceres style: one struct in, defaults measured in docs/benchmarks.md). */
 #include <atomic>
+#include <functional>
 #include <string>
 
 #include "bioloco/core/IntegratorKind.h"
@@ -35,6 +36,15 @@ struct SimulationOptions {
    *  it has reached, with a complete partial record (the time series so far, a summary of the simulated part)
    *  whose status is `interrupted`. Not owned; must outlive run(). nullptr: never stopped from outside. */
   const std::atomic<bool>* stop_requested = nullptr;
+  /** Budgets of one run (0: none; ranges: SimulationSettingRanges). Checked after every chunk: a run over its
+   *  wall time (s, the simulation only) or its attempted integrator steps ends there with status `over_budget`
+   *  and a reason naming the budget; the record so far is complete, as for `interrupted`. The step budget is
+   *  deterministic; the wall-time budget depends on the machine. */
+  double max_wall_time_s = 0;
+  long long max_integrator_steps = 0;
+  /** Called after every chunk with the simulated time and the wall time of the run so far (s); `bioloco
+   *  simulate` prints the progress of long runs from it. Empty: not called. */
+  std::function<void(double simulated_s, double wall_s)> progress;
 };
 
 /** The names a caller gives the options in its messages (the command line's flags, the Python module's keyword
@@ -44,16 +54,23 @@ struct SimulationOptionNames {
   const char* accuracy = "accuracy";
   const char* fixed_step = "fixed_step_s";
   const char* record_interval = "record_interval_s";
+  const char* max_wall_time = "max_wall_time_s";
 };
 
-/** Checks every number against a finite range, so that a run cannot silently overflow or never end: duration in
- *  [1e-3, 1e5] s, accuracy in [1e-12, 1], fixed step in [1e-6, 0.05] s, record interval 0 (summary only) or in
- *  [1e-4, duration] s. InputError "NAME: VALUE is outside [LO, HI] UNIT" with `names`' name otherwise. */
-void checkSimulationOptions(const SimulationOptions& options, const SimulationOptionNames& names = {});
+/** Checks a caller's arguments (the simulate command's flags, the Python module's keywords) against finite ranges
+ *  so that a run cannot silently overflow or never end, naming them as the caller does: duration,
+ *  accuracy, fixed step and (when not 0) the wall-time budget against SimulationSettingRanges
+ *  (model/ModelDescription.h), the record interval 0 (summary only) or in [1e-4, duration] s. InputError
+ *  "NAME: VALUE is outside [LO, HI] UNIT" with `names`' name otherwise. */
+void checkSimulationArguments(const SimulationOptions& options, const SimulationOptionNames& names = {});
 
 /** Sets `options->integrator` to the integrator called `name` (IntegratorKind.h); InputError "OPTION: unknown 'NAME'
  *  (rkm, rk3, ...)" for any other name, `option` being the caller's name for it (`--integrator`, `integrator`). */
 void setIntegratorByName(const std::string& name, SimulationOptions* options, const char* option = "integrator");
+
+/** The fixed step a fixed-step integrator actually takes (s): `options.fixed_step_s`, capped at the controllers'
+ *  largest tolerated step `max_step_s` (their smallest neural delay; ControllerComposition::maxStepSize). */
+double fixedStepUsed(const SimulationOptions& options, double max_step_s);
 
 /** Applies a model file's `simulation:` block (integrator, and accuracy / fixed step if given) to `options`;
  *  no-op when the model has none. Callers apply it only when the user named no integrator. */
