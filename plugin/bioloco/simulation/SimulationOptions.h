@@ -47,6 +47,13 @@ struct SimulationOptions {
   std::function<void(double simulated_s, double wall_s)> progress;
 };
 
+/** InputError "SimulationOptions::KEY: VALUE outside the allowed range [MIN, MAX]" for a setting outside
+ *  SimulationSettingRanges (the integrator's own setting only: `fixed_step_s` for a fixed-step integrator,
+ *  `accuracy` for the others), a record interval neither 0 nor in [1e-4, duration], a negative budget or fall
+ *  setting. GaitSimulation::run() calls it, so a library caller (e.g. Python) cannot start an endless run either:
+ *  the budgets are checked between chunks, and a 1e-300 s step never finishes its first chunk. */
+void checkSimulationOptions(const SimulationOptions& options);
+
 /** The names a caller gives the options in its messages (the command line's flags, the Python module's keyword
  *  arguments); by default the fields' own names. */
 struct SimulationOptionNames {
@@ -57,8 +64,8 @@ struct SimulationOptionNames {
   const char* max_wall_time = "max_wall_time_s";
 };
 
-/** Checks a caller's arguments (the simulate command's flags, the Python module's keywords) against finite ranges
- *  so that a run cannot silently overflow or never end, naming them as the caller does: duration,
+/** Checks a caller's arguments (the simulate command's flags, the Python module's keywords) before it builds a run,
+ *  naming them as the caller does (checkSimulationOptions above is the library's own check in run()): duration,
  *  accuracy, fixed step and (when not 0) the wall-time budget against SimulationSettingRanges
  *  (model/ModelDescription.h), the record interval 0 (summary only) or in [1e-4, duration] s. InputError
  *  "NAME: VALUE is outside [LO, HI] UNIT" with `names`' name otherwise. */
