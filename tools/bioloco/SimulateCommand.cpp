@@ -50,23 +50,9 @@ int runSimulate(int argc, char** argv) {
   if (cl.positional().size() != 1) throw InputError("expected one model file\n" + std::string(kHelp));
   const std::string model = cl.positional()[0], controller = cl.require("--controller"), out = cl.require("--out");
   SimulationOptions o;
-  // Every number is checked against a finite range, so a run cannot silently overflow or never end.
-  auto inRange = [](const char* option, double v, double lo, double hi, const char* unit) {
-    if (!(v >= lo && v <= hi))
-      throw InputError(std::string(option) + ": " + formatDoubleExact(v) + " is outside [" + formatDoubleExact(lo) + ", " +
-                       formatDoubleExact(hi) + "] " + unit);
-  };
-  auto inRangeOf = [&](const char* option, double v, const Range& r, const char* unit) {
-    inRange(option, v, r.min, r.max, unit);
-  };
   o.duration_s = cl.getDouble("--duration", o.duration_s);
-  inRangeOf("--duration", o.duration_s, SimulationSettingRanges::duration_s(), "s");
-  if (cl.has("--max-wall-time-s")) {
-    o.max_wall_time_s = cl.getDouble("--max-wall-time-s", 0);
-    inRangeOf("--max-wall-time-s", o.max_wall_time_s, SimulationSettingRanges::max_wall_time_s(), "s");
-  }
-  if (cl.has("--integrator") && !parseIntegratorKind(cl.get("--integrator", ""), &o.integrator))
-    throw InputError("--integrator: unknown '" + cl.get("--integrator", "") + "' (" + integratorKindNames() + ")");
+  if (cl.has("--max-wall-time-s")) o.max_wall_time_s = cl.getDouble("--max-wall-time-s", 0);
+  if (cl.has("--integrator")) setIntegratorByName(cl.get("--integrator", ""), &o, "--integrator");
   const GaitSimulation sim(model, controller);
   // No --integrator: the model file's recommendation (e.g. a stiff model's error-controlled integrator), if any.
   if (!cl.has("--integrator")) applyIntegratorHint(sim.model().getDescription(), &o);
@@ -74,12 +60,11 @@ int runSimulate(int argc, char** argv) {
   o.fixed_step_s = cl.getDouble("--fixed-step", o.fixed_step_s);
   o.record_interval_s = cl.getDouble("--record-interval", o.record_interval_s);
   o.stop_on_fall = !cl.has("--no-stop-on-fall");
-  inRangeOf("--accuracy", o.accuracy, SimulationSettingRanges::accuracy(), "(relative)");
-  inRangeOf("--fixed-step", o.fixed_step_s, SimulationSettingRanges::fixed_step_s(), "s");
+  // Every number is checked against a finite range, so a run cannot silently overflow or never end.
+  checkSimulationArguments(o, {"--duration", "--accuracy", "--fixed-step", "--record-interval", "--max-wall-time-s"});
   // The step actually taken (a neural delay shorter than the step caps it): in the header and in summary.yaml.
   const double requestedStep_s = o.fixed_step_s;
   o.fixed_step_s = fixedStepUsed(o, sim.controllers().maxStepSize());
-  if (o.record_interval_s != 0) inRange("--record-interval", o.record_interval_s, 1e-4, o.duration_s, "s (or 0: summary only)");
 
   const FolderLock lock(out, "bioloco simulate");  // one writer per folder
   for (const std::string& f : removeStaleTemporaryFiles(out))  // left by a killed writer

@@ -2,11 +2,14 @@
 #include "bioloco/model/ModelDescription.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <set>
 
 #include <Eigen/Eigenvalues>
 
+#include "bioloco/core/NumberFormat.h"
+#include "bioloco/io/EditDistance.h"
 #include "bioloco/io/InputError.h"
 #include "bioloco/io/YamlNode.h"
 
@@ -424,6 +427,35 @@ const CoordinateDescription* ModelDescription::findCoordinate(const std::string&
   for (const auto& c : coordinates)
     if (c.name == n) return &c;
   return nullptr;
+}
+
+std::vector<std::string> mtuNames(const ModelDescription& d) {
+  std::vector<std::string> names;
+  for (const LegDescription& leg : d.legs)
+    for (const std::string& type : leg.muscles) names.push_back(type + leg.suffix);
+  return names;
+}
+
+MusculotendonParameters mtuParameters(const ModelDescription& d, const std::string& mtu) {
+  if (const auto it = d.mtu_overrides.find(mtu); it != d.mtu_overrides.end()) return it->second;
+  for (const LegDescription& leg : d.legs)
+    for (const std::string& type : leg.muscles)
+      if (type + leg.suffix == mtu) {
+        MusculotendonParameters p = d.muscle_set.get(type);
+        p.name = mtu;
+        return p;
+      }
+  const std::vector<std::string> names = mtuNames(d);
+  std::string known;
+  for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+  throw InputError("model '" + d.name + "': no MTU '" + mtu + "'" + didYouMean(mtu, names) +
+                   "; MTUs: " + (known.empty() ? "(none)" : known));
+}
+
+void setMtuParameters(ModelDescription* d, const MusculotendonParameters& p) {
+  mtuParameters(*d, p.name);  // an unknown name is an InputError
+  checkMusculotendonParameters(p, "model '" + d->name + "': MTU '" + p.name + "'");
+  d->mtu_overrides[p.name] = p;
 }
 
 void applyMuscleStrength(const YamlNode& s, ModelDescription* d) {

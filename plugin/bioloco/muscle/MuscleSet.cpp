@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "bioloco/core/NumberFormat.h"
 #include "bioloco/io/InputError.h"
 #include "bioloco/io/YamlNode.h"
 
@@ -12,6 +13,7 @@ namespace {
 /** The muscle-set schema's declared physical ranges (docs/reliability.md, "Declared ranges"), each declared here
  *  once and checked where its key is read. */
 namespace ranges {
+const Range kMinExcitation = Range::closed(0, 0.5);    // the activation block's (so every MTU's) lower bound
 const Range kForce_N = {0, 1e5, true};                 // F0: the strongest human muscles are a few kN
 const Range kFiberLength_m = Range::closed(1e-4, 1);   // lopt
 const Range kTendonLength_m = Range::closed(1e-4, 2);  // lslack
@@ -109,7 +111,7 @@ MuscleSet parse(const YamlNode& root) {
   const YamlNode act = root["activation"];
   act.expectKeys({"time_constant_s", "min_excitation"});
   const double tau = act.getDouble("time_constant_s", ranges::kTimeConstant_s);
-  const double uMin = act.getDouble("min_excitation", Range::closed(0, 0.5));
+  const double uMin = act.getDouble("min_excitation", ranges::kMinExcitation);
 
   if (root.has("metabolics")) set.metabolics = parseMetabolics(root["metabolics"]);
 
@@ -120,6 +122,21 @@ MuscleSet parse(const YamlNode& root) {
 }
 
 }  // namespace
+
+void checkMusculotendonParameters(const MusculotendonParameters& m, const std::string& where) {
+  auto check = [&](const char* field, double v, const Range& r) {
+    if (!std::isfinite(v) || !r.contains(v))
+      throw InputError(where + ": " + field + " " + formatDoubleExact(v) + " is outside " + r.describe());
+  };
+  check("max_isometric_force_N", m.max_isometric_force_N, ranges::kForce_N);
+  check("optimal_fiber_length_m", m.optimal_fiber_length_m, ranges::kFiberLength_m);
+  check("tendon_slack_length_m", m.tendon_slack_length_m, ranges::kTendonLength_m);
+  check("max_contraction_velocity_lopt_per_s", m.max_contraction_velocity_lopt_per_s, ranges::kMaxVelocity_lopt_per_s);
+  check("activation_time_constant_s", m.activation_time_constant_s, ranges::kTimeConstant_s);
+  check("min_excitation", m.min_excitation, ranges::kMinExcitation);
+  check("slow_twitch_fraction", m.slow_twitch_fraction, Range::closed(0, 1));
+  check("mass_kg", m.mass_kg, ranges::kMuscleMass_kg);
+}
 
 const MusculotendonParameters* MuscleSet::find(const std::string& n) const {
   for (const auto& m : muscles)

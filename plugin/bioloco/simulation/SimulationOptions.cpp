@@ -8,6 +8,29 @@
 
 namespace bioloco {
 
+void checkSimulationArguments(const SimulationOptions& o, const SimulationOptionNames& names) {
+  auto inRange = [](const char* option, double v, double lo, double hi, const char* unit) {
+    if (!(v >= lo && v <= hi))
+      throw InputError(std::string(option) + ": " + formatDoubleExact(v) + " is outside [" + formatDoubleExact(lo) +
+                       ", " + formatDoubleExact(hi) + "] " + unit);
+  };
+  auto inRangeOf = [&](const char* option, double v, const Range& r, const char* unit) {
+    inRange(option, v, r.min, r.max, unit);
+  };
+  inRangeOf(names.duration, o.duration_s, SimulationSettingRanges::duration_s(), "s");
+  if (o.max_wall_time_s != 0)
+    inRangeOf(names.max_wall_time, o.max_wall_time_s, SimulationSettingRanges::max_wall_time_s(), "s");
+  inRangeOf(names.accuracy, o.accuracy, SimulationSettingRanges::accuracy(), "(relative)");
+  inRangeOf(names.fixed_step, o.fixed_step_s, SimulationSettingRanges::fixed_step_s(), "s");
+  if (o.record_interval_s != 0)
+    inRange(names.record_interval, o.record_interval_s, 1e-4, o.duration_s, "s (or 0: summary only)");
+}
+
+void setIntegratorByName(const std::string& name, SimulationOptions* o, const char* option) {
+  if (!parseIntegratorKind(name, &o->integrator))
+    throw InputError(std::string(option) + ": unknown '" + name + "' (" + integratorKindNames() + ")");
+}
+
 void applyIntegratorHint(const ModelDescription& model, SimulationOptions* o) {
   if (!model.integrator_hint) return;
   o->integrator = model.integrator_hint->integrator;

@@ -2,6 +2,7 @@
 /** @file Options of one gait simulation (Ceres style: one struct in, defaults measured in docs/benchmarks.md). */
 #include <atomic>
 #include <functional>
+#include <string>
 
 #include "bioloco/core/IntegratorKind.h"
 #include "bioloco/model/ModelDescription.h"
@@ -52,6 +53,27 @@ struct SimulationOptions {
  *  setting. GaitSimulation::run() calls it, so a library caller (e.g. Python) cannot start an endless run either:
  *  the budgets are checked between chunks, and a 1e-300 s step never finishes its first chunk. */
 void checkSimulationOptions(const SimulationOptions& options);
+
+/** The names a caller gives the options in its messages (the command line's flags, the Python module's keyword
+ *  arguments); by default the fields' own names. */
+struct SimulationOptionNames {
+  const char* duration = "duration_s";
+  const char* accuracy = "accuracy";
+  const char* fixed_step = "fixed_step_s";
+  const char* record_interval = "record_interval_s";
+  const char* max_wall_time = "max_wall_time_s";
+};
+
+/** Checks a caller's arguments (the simulate command's flags, the Python module's keywords) before it builds a run,
+ *  naming them as the caller does (checkSimulationOptions above is the library's own check in run()): duration,
+ *  accuracy, fixed step and (when not 0) the wall-time budget against SimulationSettingRanges
+ *  (model/ModelDescription.h), the record interval 0 (summary only) or in [1e-4, duration] s. InputError
+ *  "NAME: VALUE is outside [LO, HI] UNIT" with `names`' name otherwise. */
+void checkSimulationArguments(const SimulationOptions& options, const SimulationOptionNames& names = {});
+
+/** Sets `options->integrator` to the integrator called `name` (IntegratorKind.h); InputError "OPTION: unknown 'NAME'
+ *  (rkm, rk3, ...)" for any other name, `option` being the caller's name for it (`--integrator`, `integrator`). */
+void setIntegratorByName(const std::string& name, SimulationOptions* options, const char* option = "integrator");
 
 /** The fixed step a fixed-step integrator actually takes (s): `options.fixed_step_s`, capped at the controllers'
  *  largest tolerated step `max_step_s` (their smallest neural delay; ControllerComposition::maxStepSize). */
