@@ -176,7 +176,7 @@ TEST(InterruptCommand, SigintStopsOptimizeWithAGenerationZeroCheckpointThatResum
       "format: bioloco-scenario/1\nmodel: " + sourcePath("models/gh2010_walker.yaml") +
           "\ncontroller: " + sourcePath("models/controllers/walk_1.25_default.yaml") +
           "\nsimulation: {duration_s: 1000}\nobjective: {target_speed_mps: 1.25}\n"
-          "cmaes: {population_size: 2, max_generations: 1}\nfree:\n  - {name: stance.G_SOL, step: 0.05}\n");
+          "cmaes: {population_size: 2, max_generations: 1}\nfree:\n  - {name: stance.G_SOL, step: 1.0e-6}\n");  // walking samples
   const std::string log = out + "/stderr.log";
   const pid_t pid = startCli("optimize " + scenario + " --out " + out + "/run", log);
   ASSERT_TRUE(waitForLog(log, "[optimize] ", 60)) << readFile(log);
