@@ -209,6 +209,21 @@ void expectWalksFiveSeconds(const std::string& model, const std::string& control
   EXPECT_GE(s.steps, 6);
 }
 
+// Regression: the 3D humanoid's best walking controller so far (stage 4, docs/walker3d.md) takes 10 s of steps
+// with bioloco simulate's default integrator (it falls at 11.4 s there; at 14.9 s with the optimizer's step).
+TEST(WalkerRegression, Humanoid3dStage4WalksTenSeconds) {
+  const GaitSimulation sim(src("models/humanoid3d.yaml"), src("models/controllers/humanoid3d_walk_1.25_stage4.yaml"));
+  SimulationOptions o;
+  o.duration_s = 10.0;
+  const SimulationSummary s = sim.run(o);
+  EXPECT_EQ(s.status, "ok") << s.reason;
+  EXPECT_FALSE(s.fell);
+  EXPECT_NEAR(s.simulated_time_s, 10.0, 1e-9);
+  EXPECT_GT(s.mean_speed_mps, 0.8);
+  EXPECT_GE(s.steps, 14);
+  EXPECT_LT(s.lateral_drift_max_m, 1.5);  // 3D: it drifts sideways, 0.93 m in these 10 s (docs/walker3d.md)
+}
+
 TEST(WalkerRegression, ShippedControllerWalksFiveSeconds) {
   // The README's main job: the default walker and controller with the default integrator (fixed 1/1200 s).
   expectWalksFiveSeconds("models/gh2010_walker.yaml", "models/controllers/walk_1.25_default.yaml", {});

@@ -46,6 +46,8 @@ const PinCase kCases[] = {
      IntegratorKind::FixedSemiExplicitEuler, 1.0},
     {"humanoid3d_walk_1.25", "models/humanoid3d.yaml", "models/controllers/humanoid3d_walk_1.25.yaml",
      IntegratorKind::FixedSemiExplicitEuler, 1.5},
+    {"humanoid3d_walk_1.25_stage4", "models/humanoid3d.yaml", "models/controllers/humanoid3d_walk_1.25_stage4.yaml",
+     IntegratorKind::FixedSemiExplicitEuler, 1.5},
 };
 
 std::map<std::string, double> quantities(const SimulationSummary& s) {
