@@ -46,9 +46,9 @@ using test::setCell;
 class ExportNonFinite : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    good_ = test::freshOutputDir("export_non_finite/good");
+    good_ = test::freshSuiteOutputDir("export_non_finite/good");
     writeResult(good_);
-    bad_ = test::freshOutputDir("export_non_finite/bad");
+    bad_ = test::freshSuiteOutputDir("export_non_finite/bad");
     fs::copy(good_, bad_, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
     // Line 6 (the 5th sample), column 3 of the time series.
     setCell(bad_ + "/timeseries.csv", 6, 3, "nan");

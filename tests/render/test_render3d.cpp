@@ -36,7 +36,7 @@ SimTK::Vec3 vec(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
 class Humanoid3dRecord : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = test::freshOutputDir("render3d/stand");
+    dir_ = test::freshSuiteOutputDir("render3d/stand");
     const std::string model = src("models/humanoid3d.yaml"), controller = src("models/controllers/humanoid3d_stand_pd.yaml");
     const GaitSimulation sim(model, controller);
     SimulationOptions o;

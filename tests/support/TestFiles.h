@@ -1,6 +1,9 @@
 #pragma once
 // File helpers shared by the tests: paths in the source tree, reading and writing files, a fresh output folder,
 // editing a CSV cell.
+#include <gtest/gtest.h>
+
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -48,6 +51,16 @@ inline std::string freshOutputDir(const std::string& name) {
   std::filesystem::remove_all(d);
   std::filesystem::create_directories(d);
   return d;
+}
+
+/** build/test_output/NAME_FILTER, emptied and created, for a test suite's shared set-up (SetUpTestSuite): one folder
+ *  per gtest filter, since CTest runs each test of a suite in its own process, in parallel, and one process's set-up
+ *  would otherwise empty a folder another one is reading. */
+inline std::string freshSuiteOutputDir(const std::string& name) {
+  std::string filter = ::testing::GTEST_FLAG(filter);
+  for (char& c : filter)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return freshOutputDir(name + "_" + filter.substr(0, 120));
 }
 
 }  // namespace bioloco::test
