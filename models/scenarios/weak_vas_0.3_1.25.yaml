@@ -1,10 +1,10 @@
-# VAS weak (Wang et al. 2012 §6), continuation: 1.25 m/s on the walker with VAS F0 x 0.25 (scenario `strength:`),
+# VAS weak (Wang et al. 2012 §6), continuation: 1.25 m/s on the walker with VAS F0 x 0.3 (scenario `strength:`),
 # from the 40 % controller (weak_vas_0.4_1.25.yaml); the direct steps 0.4 -> 0.2 and 0.4 -> 0.1 found no walker.
-# Run: bioloco optimize models/scenarios/weak_vas_0.25_1.25.yaml --out results/opt_weak_vas_0.25_1.25 --threads 2
+# Run: bioloco optimize models/scenarios/weak_vas_0.3_1.25.yaml --out results/opt_weak_vas_0.3_1.25 --threads 2
 format: bioloco-scenario/1
-name: weak_vas_0.25_1.25
+name: weak_vas_0.3_1.25
 model: ../gh2010_walker.yaml
-strength: {VAS: 0.25}
+strength: {VAS: 0.3}
 controller: ../controllers/weak_vas_0.4_1.25.yaml
 
 simulation:
@@ -29,7 +29,7 @@ objective:
 
 cmaes:
   population_size: 16
-  max_generations: 40
+  max_generations: 60
   seed: 1
   sigma: 0.4
   bounds: piecewise_quadratic
