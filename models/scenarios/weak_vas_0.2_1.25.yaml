@@ -1,5 +1,6 @@
 # VAS weak (Wang et al. 2012 §6), continuation: 1.25 m/s on the walker with VAS F0 x 0.2 (scenario `strength:`),
-# from the 30 % controller (weak_vas_0.3_1.25.yaml).
+# from the 30 % controller (weak_vas_0.3_1.25.yaml). Not yet a walker: 40 generations (640 evaluations) ended at
+# cost 1781.5, falling; next: more generations, or a 25 % step first.
 # Run: bioloco optimize models/scenarios/weak_vas_0.2_1.25.yaml --out results/opt_weak_vas_0.2_1.25 --threads 2
 format: bioloco-scenario/1
 name: weak_vas_0.2_1.25
