@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 
+#include "../support/InputErrors.h"
 #include "../support/TestFiles.h"
 #include "bioloco/control/ArmSwing.h"
 #include "bioloco/control/ControllerComposition.h"
@@ -203,14 +204,9 @@ TEST(JointPdServoStanceMeasure, LocalInStanceMeasuresTheCoordinate) {
       "      - {coordinate: hip_rotation_r, kp_Nm_per_rad: 1, kd_Nms_per_rad: 1, target_deg: 0, leg: _r,\n"
       "         stance: {kp_Nm_per_rad: 1, kd_Nms_per_rad: 1, target_deg: 0, local: true,\n"
       "                  global: {body: pelvis, axis: y}}}\n");
-  try {
-    loadControllerDescription(both);
-    ADD_FAILURE() << "no InputError";
-  } catch (const InputError& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("both.yaml:6:"), std::string::npos) << m;
-    EXPECT_NE(m.find("local"), std::string::npos) << m;
-  }
+  const std::string m = test::inputErrorOf([&] { loadControllerDescription(both); });
+  EXPECT_NE(m.find("both.yaml:6:"), std::string::npos) << m;
+  EXPECT_NE(m.find("local"), std::string::npos) << m;
 }
 
 TEST(JointPdServoSwingBalance, BadBalanceEntriesNameTheKey) {
@@ -219,14 +215,9 @@ TEST(JointPdServoSwingBalance, BadBalanceEntriesNameTheKey) {
       "format: bioloco-composition/1\ncomponents:\n  - type: joint_pd\n    servos:\n"
       "      - {coordinate: hip_adduction_r, global: {body: thigh_r, axis: x}, kp_Nm_per_rad: 1, kd_Nms_per_rad: 1,\n"
       "         target_deg: 0, swing_balance: {c_d_rad_per_m: 0.5, c_v_rad_s_per_m: 0.2}}\n");
-  try {
-    loadControllerDescription(noLeg);
-    ADD_FAILURE() << "no InputError";
-  } catch (const InputError& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("noleg.yaml:6:"), std::string::npos) << m;
-    EXPECT_NE(m.find("swing_balance"), std::string::npos) << m;
-  }
+  const std::string m = test::inputErrorOf([&] { loadControllerDescription(noLeg); });
+  EXPECT_NE(m.find("noleg.yaml:6:"), std::string::npos) << m;
+  EXPECT_NE(m.find("swing_balance"), std::string::npos) << m;
   const std::string heading = writeFile(dir, "yaw.yaml",
       "format: bioloco-composition/1\ncomponents:\n  - type: joint_pd\n    servos:\n"
       "      - {coordinate: hip_rotation_r, global: {body: pelvis, axis: y}, kp_Nm_per_rad: 1, kd_Nms_per_rad: 1,\n"
@@ -305,14 +296,9 @@ TEST(ArmSwing, AnUnknownCoordinateNamesTheEntry) {
       "    alpha_arm: -0.25\n    theta_de_deg: 10\n    beta: -0.27\n    gamma: -0.135\n"
       "    arms:\n      - {shoulder_flexion: arm_flex_x, shoulder_rotation: arm_rot_r, elbow: elbow_flex_r, "
       "hip: hip_r, other_hip: hip_l}\n");
-  try {
-    GaitSimulation(src("models/humanoid3d.yaml"), f);
-    ADD_FAILURE() << "no InputError";
-  } catch (const InputError& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("bad.yaml:9:"), std::string::npos) << m;
-    EXPECT_NE(m.find("arm_flex_x"), std::string::npos) << m;
-  }
+  const std::string m = test::inputErrorOf([&] { GaitSimulation(src("models/humanoid3d.yaml"), f); });
+  EXPECT_NE(m.find("bad.yaml:9:"), std::string::npos) << m;
+  EXPECT_NE(m.find("arm_flex_x"), std::string::npos) << m;
 }
 
 // The reflex controller measures d̃ and Θ in the pelvis heading frame: the same body turned to walk along −z senses

@@ -27,6 +27,22 @@
 namespace bioloco {
 namespace {
 
+/** Two optimizer runs are the same run: counts, CMA-ES state, best sample and history, bit for bit. */
+void expectSameRun(const OptimizationResult& a, const OptimizationResult& b) {
+  EXPECT_EQ(a.generations, b.generations);
+  EXPECT_EQ(a.evaluations, b.evaluations);
+  EXPECT_EQ(a.cmaes_state, b.cmaes_state);
+  EXPECT_EQ(a.best_cost, b.best_cost);
+  EXPECT_EQ(a.best_x, b.best_x);
+  EXPECT_EQ(a.best_generation, b.best_generation);
+  ASSERT_EQ(a.history.size(), b.history.size());
+  for (std::size_t i = 0; i < a.history.size(); ++i) {
+    EXPECT_EQ(a.history[i].best_cost, b.history[i].best_cost);
+    EXPECT_EQ(a.history[i].generation_median, b.history[i].generation_median);
+    EXPECT_EQ(a.history[i].sigma, b.history[i].sigma);
+  }
+}
+
 namespace fs = std::filesystem;
 using Space = ReflexControllerParameterSpace;
 
@@ -242,17 +258,7 @@ TEST(ControllerOptimizer, KillAndResumeEqualsUninterruptedRun) {
   second.resume = true;
   const auto resumed = ControllerOptimizer(testScenario(), second, synthetic).run();
   EXPECT_EQ(resumed.generations, 6);
-  EXPECT_EQ(resumed.evaluations, full.evaluations);
-  EXPECT_EQ(resumed.cmaes_state, full.cmaes_state);
-  EXPECT_EQ(resumed.best_cost, full.best_cost);
-  EXPECT_EQ(resumed.best_x, full.best_x);
-  EXPECT_EQ(resumed.best_generation, full.best_generation);
-  ASSERT_EQ(resumed.history.size(), full.history.size());
-  for (std::size_t i = 0; i < full.history.size(); ++i) {
-    EXPECT_EQ(resumed.history[i].best_cost, full.history[i].best_cost);
-    EXPECT_EQ(resumed.history[i].generation_median, full.history[i].generation_median);
-    EXPECT_EQ(resumed.history[i].sigma, full.history[i].sigma);
-  }
+  expectSameRun(resumed, full);
 
   // Starting afresh over an existing run is refused.
   EXPECT_THROW(ControllerOptimizer(testScenario(), quietOptions(dir, 1), synthetic).run(), InputError);
@@ -682,21 +688,6 @@ TEST(ShippedScenarios, EveryScenarioUnderModelsScenariosLoads) {
 
 namespace bioloco {
 namespace {
-
-void expectSameRun(const OptimizationResult& a, const OptimizationResult& b) {
-  EXPECT_EQ(a.generations, b.generations);
-  EXPECT_EQ(a.evaluations, b.evaluations);
-  EXPECT_EQ(a.cmaes_state, b.cmaes_state);
-  EXPECT_EQ(a.best_cost, b.best_cost);
-  EXPECT_EQ(a.best_x, b.best_x);
-  EXPECT_EQ(a.best_generation, b.best_generation);
-  ASSERT_EQ(a.history.size(), b.history.size());
-  for (std::size_t i = 0; i < a.history.size(); ++i) {
-    EXPECT_EQ(a.history[i].best_cost, b.history[i].best_cost);
-    EXPECT_EQ(a.history[i].generation_median, b.history[i].generation_median);
-    EXPECT_EQ(a.history[i].sigma, b.history[i].sigma);
-  }
-}
 
 /** A stop requested after `after` evaluations (counted over the run, any thread). */
 struct StopAfter {

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "../support/InputErrors.h"
 #include "../support/TestFiles.h"
 #include "bioloco/control/ControllerSetup.h"
 #include "bioloco/io/CsvTable.h"
@@ -28,16 +29,6 @@ using test::sourcePath;
 const std::string kModel = "models/gh2010_walker.yaml";
 const std::string kController = "models/controllers/walk_1.25_default.yaml";
 
-/** The message of the InputError `f` throws ("" when it throws none). */
-template <class F>
-std::string inputError(F f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 /** The shipped controller with one line replaced, written to DIR/controller.yaml. */
 std::string controllerWith(const std::string& dir, const std::string& from, const std::string& to) {
@@ -85,13 +76,13 @@ TEST(BoundedCost, AWallTimeBudgetEndsALongRunAndProgressIsReported) {
 TEST(BoundedCost, ADelayShorterThanOneTickIsRefusedWithItsKeyAndTheTick) {
   const std::string dir = test::freshOutputDir("bounded_delay_tick");
   const std::string path = controllerWith(dir, "  hip: 0.005", "  hip: 1.0e-9");
-  const std::string m = inputError([&] { loadControllerSetup(path); });
+  const std::string m = test::inputErrorOrEmpty([&] { loadControllerSetup(path); });
   EXPECT_NE(m.find(path + ":103:"), std::string::npos) << m;
   EXPECT_NE(m.find("key 'delays_s.hip'"), std::string::npos) << m;
   EXPECT_NE(m.find("1/2400 s"), std::string::npos) << m;
   // 0 (no delay) and one tick are accepted.
-  EXPECT_EQ(inputError([&] { loadControllerSetup(controllerWith(dir, "  hip: 0.005", "  hip: 0")); }), "");
-  EXPECT_EQ(inputError([&] { loadControllerSetup(controllerWith(dir, "  hip: 0.005", "  hip: 0.000416666666666667")); }),
+  EXPECT_EQ(test::inputErrorOrEmpty([&] { loadControllerSetup(controllerWith(dir, "  hip: 0.005", "  hip: 0")); }), "");
+  EXPECT_EQ(test::inputErrorOrEmpty([&] { loadControllerSetup(controllerWith(dir, "  hip: 0.005", "  hip: 0.000416666666666667")); }),
             "");
 }
 
@@ -119,7 +110,7 @@ TEST(BoundedCost, AbsurdIntegratorSettingsAndPopulationsAreRefusedWithTheRange) 
            "}\nfree:\n  - {name: stance.G_SOL, step: 0.05}\n";
   };
   auto load = [&](const std::string& simulation, const std::string& cmaes = "population_size: 4") {
-    return inputError([&] { parseOptimizationScenario(scenario(simulation, cmaes), "s.yaml", sourcePath("models/scenarios")); });
+    return test::inputErrorOrEmpty([&] { parseOptimizationScenario(scenario(simulation, cmaes), "s.yaml", sourcePath("models/scenarios")); });
   };
   const std::string tinyStep = load("duration_s: 1, integrator: fixed_see, fixed_step_s: 1.0e-300");
   EXPECT_NE(tinyStep.find("key 'simulation.fixed_step_s'"), std::string::npos) << tinyStep;
@@ -137,7 +128,7 @@ TEST(BoundedCost, AbsurdIntegratorSettingsAndPopulationsAreRefusedWithTheRange) 
   const auto at = model.find(hint);
   ASSERT_NE(at, std::string::npos);
   model.replace(at, hint.size(), "simulation: {integrator: fixed_see, fixed_step_s: 1.0e-300}");
-  const std::string m = inputError([&] { parseModelDescription(model, "m.yaml", sourcePath("models")); });
+  const std::string m = test::inputErrorOrEmpty([&] { parseModelDescription(model, "m.yaml", sourcePath("models")); });
   EXPECT_NE(m.find("key 'simulation.fixed_step_s'"), std::string::npos) << m;
 }
 
@@ -147,15 +138,15 @@ TEST(BoundedCost, TheLibraryRefusesSettingsOutsideTheirRangesBeforeRunning) {
   const GaitSimulation sim(sourcePath(kModel), sourcePath(kController));
   SimulationOptions o;
   o.fixed_step_s = 1e-300;
-  const std::string m = inputError([&] { sim.run(o); });
+  const std::string m = test::inputErrorOrEmpty([&] { sim.run(o); });
   EXPECT_NE(m.find("SimulationOptions::fixed_step_s: 1e-300 outside the allowed range [1e-06, 0.01]"), std::string::npos)
       << m;
   o = SimulationOptions();
   o.duration_s = 1e300;
-  EXPECT_NE(inputError([&] { sim.run(o); }).find("SimulationOptions::duration_s"), std::string::npos);
+  EXPECT_NE(test::inputErrorOrEmpty([&] { sim.run(o); }).find("SimulationOptions::duration_s"), std::string::npos);
   o = SimulationOptions();
   o.record_interval_s = 1e-9;
-  EXPECT_NE(inputError([&] { sim.run(o); }).find("SimulationOptions::record_interval_s"), std::string::npos);
+  EXPECT_NE(test::inputErrorOrEmpty([&] { sim.run(o); }).find("SimulationOptions::record_interval_s"), std::string::npos);
 }
 
 TEST(BoundedCost, AScenarioSampleOverItsStepBudgetGetsTheFailureCostWithTheReason) {
@@ -182,13 +173,13 @@ TEST(BoundedCost, FilesLargerThanTheirLimitAreRefusedBeforeParsing) {
   // Sparse files: their size is what counts, nothing is written or read.
   std::filesystem::resize_file(yaml, inputFileLimitBytes(InputFileKind::kYaml) + 1);
   std::filesystem::resize_file(csv, inputFileLimitBytes(InputFileKind::kCsv) + 1);
-  const std::string y = inputError([&] { YamlNode::loadFile(yaml); });
+  const std::string y = test::inputErrorOrEmpty([&] { YamlNode::loadFile(yaml); });
   EXPECT_NE(y.find(yaml + ": the file has 16777217 bytes, more than the 16 MiB limit for YAML files"),
             std::string::npos)
       << y;
-  const std::string m = inputError([&] { loadModelDescription(yaml); });
+  const std::string m = test::inputErrorOrEmpty([&] { loadModelDescription(yaml); });
   EXPECT_NE(m.find("16 MiB limit"), std::string::npos) << m;
-  const std::string c = inputError([&] { CsvTable::read(csv); });
+  const std::string c = test::inputErrorOrEmpty([&] { CsvTable::read(csv); });
   EXPECT_NE(c.find(csv + ": the file has 536870913 bytes, more than the 512 MiB limit for CSV files"),
             std::string::npos)
       << c;

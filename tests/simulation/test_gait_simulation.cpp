@@ -195,32 +195,35 @@ TEST(SimulateCommand, UnstableRunSaysSoAndExitsWith1) {
 namespace bioloco {
 namespace {
 
-// Regression: the shipped controllers walk. 5 s, no fall, forward faster than 0.8 m/s.
-void expectWalksFiveSeconds(const std::string& model, const std::string& controller, const SimulationOptions& base) {
+// Regression: a shipped controller walks the whole of `o.duration_s`: status ok, no fall, forward faster than
+// 0.8 m/s, at least `min_steps` touchdowns.
+SimulationSummary expectWalks(const std::string& model, const std::string& controller, const SimulationOptions& o,
+                              int min_steps) {
   const GaitSimulation sim(src(model), src(controller));
-  SimulationOptions o = base;
-  o.duration_s = 5.0;
-  o.record_interval_s = 0;
   const SimulationSummary s = sim.run(o);
   EXPECT_EQ(s.status, "ok") << s.reason;
   EXPECT_FALSE(s.fell);
-  EXPECT_NEAR(s.simulated_time_s, 5.0, 1e-9);
+  EXPECT_NEAR(s.simulated_time_s, o.duration_s, 1e-9);
   EXPECT_GT(s.mean_speed_mps, 0.8);
-  EXPECT_GE(s.steps, 6);
+  EXPECT_GE(s.steps, min_steps);
+  return s;
+}
+
+// The planar walkers: 5 s, nothing recorded, at least 6 steps.
+void expectWalksFiveSeconds(const std::string& model, const std::string& controller, const SimulationOptions& base) {
+  SimulationOptions o = base;
+  o.duration_s = 5.0;
+  o.record_interval_s = 0;
+  expectWalks(model, controller, o, 6);
 }
 
 // Regression: the 3D humanoid's best walking controller so far (stage 4, docs/walker3d.md) takes 10 s of steps
 // with bioloco simulate's default integrator (it falls at 11.4 s there; at 14.9 s with the optimizer's step).
 TEST(WalkerRegression, Humanoid3dStage4WalksTenSeconds) {
-  const GaitSimulation sim(src("models/humanoid3d.yaml"), src("models/controllers/humanoid3d_walk_1.25_stage4.yaml"));
   SimulationOptions o;
   o.duration_s = 10.0;
-  const SimulationSummary s = sim.run(o);
-  EXPECT_EQ(s.status, "ok") << s.reason;
-  EXPECT_FALSE(s.fell);
-  EXPECT_NEAR(s.simulated_time_s, 10.0, 1e-9);
-  EXPECT_GT(s.mean_speed_mps, 0.8);
-  EXPECT_GE(s.steps, 14);
+  const SimulationSummary s =
+      expectWalks("models/humanoid3d.yaml", "models/controllers/humanoid3d_walk_1.25_stage4.yaml", o, 14);
   EXPECT_LT(s.lateral_drift_max_m, 1.5);  // 3D: it drifts sideways, 0.93 m in these 10 s (docs/walker3d.md)
 }
 

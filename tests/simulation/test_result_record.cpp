@@ -13,6 +13,7 @@
 #include "bioloco/simulation/HeelStrikes.h"
 #include "bioloco/simulation/ResultColumns.h"
 #include "bioloco/simulation/ResultSummary.h"
+#include "../support/InputErrors.h"
 #include "../support/TestFiles.h"
 
 namespace bioloco {
@@ -22,17 +23,7 @@ namespace fs = std::filesystem;
 std::string src(const std::string& rel) { return test::sourcePath(rel); }
 std::string outDir(const std::string& name) { return test::freshOutputDir("result_record/" + name); }
 
-/** The message of the InputError that `f` throws ("" and a failure if it throws none). */
-template <class F>
-std::string inputErrorOf(F f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no InputError";
-  return "";
-}
+using test::inputErrorOf;
 
 TEST(ResultColumns, NamedFunctionsGiveTodaysNames) {
   using G = GroundAxis;

@@ -145,6 +145,15 @@ struct Model {
   ModelDescription description;
 };
 
+/** {name: item} for a list of named model entries (bodies, coordinates), each a view kept alive by `owner`: setting
+ *  a field changes the model. */
+template <class T>
+py::dict namedViews(py::object owner, std::vector<T>& items) {
+  py::dict d;
+  for (T& item : items) d[py::str(item.name)] = py::cast(&item, py::return_value_policy::reference_internal, owner);
+  return d;
+}
+
 /** One MTU of a Model, by name: reads and writes go through mtuParameters / setMtuParameters. */
 struct Muscle {
   std::shared_ptr<Model> model;
@@ -371,21 +380,11 @@ PYBIND11_MODULE(bioloco, m) {
       .def_property_readonly("muscle_set_file", [](const Model& x) { return x.description.muscle_set_path; })
       .def_property_readonly(
           "bodies",
-          [](py::object self) {
-            py::dict d;
-            for (auto& b : self.cast<Model&>().description.bodies)
-              d[py::str(b.name)] = py::cast(&b, py::return_value_policy::reference_internal, self);
-            return d;
-          },
+          [](py::object self) { return namedViews(self, self.cast<Model&>().description.bodies); },
           "{name: Body} (views into the model: setting a field changes it)")
       .def_property_readonly(
           "coordinates",
-          [](py::object self) {
-            py::dict d;
-            for (auto& c : self.cast<Model&>().description.coordinates)
-              d[py::str(c.name)] = py::cast(&c, py::return_value_policy::reference_internal, self);
-            return d;
-          },
+          [](py::object self) { return namedViews(self, self.cast<Model&>().description.coordinates); },
           "{name: Coordinate} (views into the model)")
       .def_property_readonly("muscles", [](std::shared_ptr<Model> self) { return MuscleMap{self}; },
                              "{MTU name: Muscle}, e.g. m.muscles['SOL_r'].max_isometric_force_N")
