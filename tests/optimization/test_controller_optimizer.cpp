@@ -3,6 +3,8 @@
 //   ./build/tests/bioloco_tests --gtest_filter='ReflexControllerParameterSpace*:ControllerOptimizer*'
 #include "bioloco/optimization/ControllerOptimizer.h"
 
+#include "../support/InputErrors.h"
+
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -300,6 +302,13 @@ TEST(ControllerOptimizer, ResumeRefusesAChangedProblemAndSaysWhatChanged) {
   s = testScenario();
   s.initial_controller.parameters.G_GAS += 0.1;  // a fixed (not free) parameter of the initial controller
   EXPECT_NE(refused(s).find("initial_controller:"), std::string::npos) << refused(s);
+  s = testScenario();
+  s.robust_to.push_back(s.simulation);
+  s.robust_to.back().fixed_step_s /= 2;
+  const std::string withRobust = refused(s);
+  s.robust_cost = RobustCost::kMean;  // how the robust_to runs combine changes the cost too
+  EXPECT_NE(refused(s).find("/mean"), std::string::npos) << refused(s);
+  EXPECT_EQ(withRobust.find("/mean"), std::string::npos) << withRobust;
   // The same problem resumes.
   again.max_generations = 2;
   EXPECT_EQ(ControllerOptimizer(testScenario(), again, synthetic).run().generations, 2);
@@ -463,9 +472,9 @@ TEST(ControllerOptimizer, RealWalkerEvaluationIsFinite) {
 namespace bioloco {
 namespace {
 
-std::string robustScenario(const std::string& robust) {
+std::string robustScenario(const std::string& robust, const std::string& robustCost = "") {
   return "format: bioloco-scenario/1\nmodel: ../gh2010_walker.yaml\ncontroller: ../controllers/walk_1.25_default.yaml\n"
-         "simulation:\n  duration_s: 0.5\n  robust_to:\n" + robust +
+         "simulation:\n  duration_s: 0.5\n" + robustCost + "  robust_to:\n" + robust +
          "objective: {target_speed_mps: 1.25, failure_cost: 1.0e+6}\ncmaes: {population_size: 4, max_generations: 1}\n"
          "free:\n  - {name: stance.G_SOL, step: 0.1}\n";
 }
@@ -505,6 +514,57 @@ TEST(ControllerOptimizer, RobustToTakesTheWorstIntegratorSetting) {
   EXPECT_GE(b.cost, a.cost);
   EXPECT_NE(c.status, "ok");
   EXPECT_GT(c.cost, 10 * a.cost);
+}
+
+TEST(ControllerOptimizer, InitialSetsStartingValuesOfFreeParameters) {
+  const std::string base = src("models/scenarios");
+  const std::string head =
+      "format: bioloco-scenario/1\nmodel: ../gh2010_walker.yaml\ncontroller: ../controllers/walk_1.25_default.yaml\n"
+      "simulation: {duration_s: 0.5}\nobjective: {target_speed_mps: 3}\ncmaes: {population_size: 4, max_generations: 1}\n"
+      "free:\n  - {name: stance.G_SOL, step: 0.1}\n";
+  const OptimizationScenario s =
+      parseOptimizationScenario(head + "initial: {stance.G_SOL: 2.5, initial_state.pelvis_vx_mps: 3.05}\n", "i.yaml", base);
+  ASSERT_EQ(s.free.size(), 1u);
+  EXPECT_EQ(s.free[0].initial, 2.5);  // p0 of the search
+  EXPECT_EQ(ReflexControllerParameterSpace::get(s.initial_controller, "initial_state.pelvis_vx_mps"), 3.05);
+  EXPECT_NE(test::inputErrorOf([&] { parseOptimizationScenario(head + "fixed: {stance.G_SOL: 2.5}\n", "i.yaml", base); })
+                .find("'stance.G_SOL' is both fixed and free"),
+            std::string::npos);
+  const std::string negative =
+      test::inputErrorOf([&] { parseOptimizationScenario(head + "initial: {stance.G_SOL: -1}\n", "i.yaml", base); });
+  EXPECT_NE(negative.find("i.yaml:9:25: key 'initial.stance.G_SOL'"), std::string::npos) << negative;
+}
+
+TEST(ControllerOptimizer, RobustCostMeanAveragesEveryRun) {
+  const std::string base = src("models/scenarios");
+  const std::string coarse = "    - {integrator: fixed_see, fixed_step_s: 0.01}\n";
+  const ControllerOptimizer plain(parseOptimizationScenario(robustScenario("    []\n"), "r.yaml", base),
+                                  quietOptions(tmpDir("robust_mean_plain"), 1));
+  const ControllerOptimizer worst(parseOptimizationScenario(robustScenario(coarse), "r.yaml", base),
+                                  quietOptions(tmpDir("robust_mean_worst"), 1));
+  const ControllerOptimizer mean(
+      parseOptimizationScenario(robustScenario(coarse, "  robust_cost: mean\n"), "r.yaml", base),
+      quietOptions(tmpDir("robust_mean_mean"), 1));
+  const Eigen::VectorXd x0 = Eigen::VectorXd::Zero(1);
+  const GaitObjectiveTerms a = plain.evaluateSample(x0), c = worst.evaluateSample(x0), m = mean.evaluateSample(x0);
+  ASSERT_EQ(a.status, "ok");
+  ASSERT_NE(c.status, "ok");  // the 1/100 s run fails (previous test)
+  // Every term is the mean of the two runs; the status and message are the costliest run's.
+  EXPECT_NEAR(m.cost, 0.5 * (a.cost + c.cost), 1e-9 * c.cost);
+  EXPECT_NEAR(m.simulated_time_s, 0.5 * (a.simulated_time_s + c.simulated_time_s), 1e-12);
+  EXPECT_NEAR(m.speed, 0.5 * (a.speed + c.speed), 1e-9 * (1 + c.speed));
+  EXPECT_EQ(m.status, c.status);
+  EXPECT_NE(m.message.find("with fixed_see 0.01"), std::string::npos) << m.message;
+  EXPECT_LT(m.cost, c.cost);  // unlike worst_when_walking, a sample is not ranked by its worst run alone
+  // Bad values name the key; `mean` without robust_to settings is refused.
+  EXPECT_NE(test::inputErrorOf([&] {
+              parseOptimizationScenario(robustScenario(coarse, "  robust_cost: best\n"), "r.yaml", base);
+            }).find("r.yaml:6:16: key 'simulation.robust_cost'"),
+            std::string::npos);
+  EXPECT_NE(test::inputErrorOf([&] {
+              parseOptimizationScenario(robustScenario("    []\n", "  robust_cost: mean\n"), "r.yaml", base);
+            }).find("needs robust_to"),
+            std::string::npos);
 }
 
 }  // namespace

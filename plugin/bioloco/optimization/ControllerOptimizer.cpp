@@ -63,7 +63,7 @@ double median(std::vector<double> v) {
 
 OptimizationScenario parse(const YamlNode& root, const std::string& base_dir) {
   root.expectKeys({"format", "model", "controller", "free", "simulation", "objective", "cmaes"},
-                  {"name", "description", "components", "fixed", "strength"});
+                  {"name", "description", "components", "fixed", "initial", "strength"});
   root.expectFormat("bioloco-scenario/1");
   OptimizationScenario s;
   s.file = root.file();
@@ -73,10 +73,13 @@ OptimizationScenario parse(const YamlNode& root, const std::string& base_dir) {
   if (!fs::exists(s.model_path)) throw root["model"].error("no such file: " + s.model_path);
   if (!fs::exists(s.controller_path)) throw root["controller"].error("no such file: " + s.controller_path);
   s.initial_controller = loadControllerSetup(s.controller_path);
-  // Values the scenario sets in the initial controller before the search (e.g. zero neural delays for the
-  // paper's ablation); parameter-space names, file units, within the loader's ranges.
-  if (root.has("fixed")) {
-    const YamlNode fx = root["fixed"];
+  // Values the scenario sets in the initial controller before the search: `fixed:` for parameters the experiment
+  // holds (e.g. zero neural delays for the paper's ablation), `initial:` for starting values of free parameters
+  // (e.g. the paper's running initialization). Parameter-space names, file units, within the loader's ranges.
+  std::vector<std::string> fixedNames;
+  for (const char* key : {"fixed", "initial"}) {
+    if (!root.has(key)) continue;
+    const YamlNode fx = root[key];
     if (!fx.isMap()) throw fx.error("expected a map from controller parameter names to values");
     for (const std::string& name : fx.keys()) {
       ControllerParameterInfo info;
@@ -86,6 +89,7 @@ OptimizationScenario parse(const YamlNode& root, const std::string& base_dir) {
         throw fx[name].error(e.what());
       }
       ReflexControllerParameterSpace::set(s.initial_controller, name, fx.getDouble(name, Range::closed(info.min, info.max)));
+      if (std::string(key) == "fixed") fixedNames.push_back(name);
     }
   }
   // Further controller components every sample is simulated with (e.g. pushes: docs/optimizer.md).
@@ -98,7 +102,7 @@ OptimizationScenario parse(const YamlNode& root, const std::string& base_dir) {
 
   const YamlNode sim = root["simulation"];
   sim.expectKeys({"duration_s"}, {"integrator", "accuracy", "fixed_step_s", "check_interval_s", "robust_to",
-                                   "max_wall_time_s", "max_integrator_steps"});
+                                   "robust_cost", "max_wall_time_s", "max_integrator_steps"});
   s.simulation.duration_s = sim.getDouble("duration_s", SimulationSettingRanges::duration_s());
   auto integratorSettings = [](const YamlNode& n, SimulationOptions* o) {
     if (n.has("integrator")) {
@@ -134,6 +138,14 @@ OptimizationScenario parse(const YamlNode& root, const std::string& base_dir) {
       integratorSettings(e, &o);
       s.robust_to.push_back(o);
     }
+  }
+  if (sim.has("robust_cost")) {
+    const YamlNode rc = sim["robust_cost"];
+    if (rc.asString() == "worst_when_walking") s.robust_cost = RobustCost::kWorstWhenWalking;
+    else if (rc.asString() == "mean") s.robust_cost = RobustCost::kMean;
+    else throw rc.error("unknown robust_cost '" + rc.asString() + "' (known: worst_when_walking, mean)");
+    if (s.robust_cost == RobustCost::kMean && s.robust_to.empty())
+      throw rc.error("robust_cost 'mean' needs robust_to settings to average over");
   }
 
   const YamlNode ob = root["objective"];
@@ -203,6 +215,9 @@ OptimizationScenario parse(const YamlNode& root, const std::string& base_dir) {
         if (n == f.name || other.name == f.name) throw e["name"].error("parameter '" + f.name + "' is listed twice");
     for (const auto& other : s.free)
       if (other.name == f.name) throw e["name"].error("parameter '" + f.name + "' is listed twice");
+    for (const std::string& n : fixedNames)
+      if (n == f.name || std::find(f.also.begin(), f.also.end(), n) != f.also.end())
+        throw e["name"].error("parameter '" + n + "' is both fixed and free (a starting value goes in 'initial:')");
     f.step = e.getDouble("step", {0, 1e6, true});  // σ_i in file units
     std::string component, path;
     if (isComponentParameter(f.name, &component, &path)) {
@@ -312,6 +327,43 @@ GaitObjectiveTerms evaluateController(const ModelDescription& model, const Contr
   }
 }
 
+namespace {
+
+/** The numeric terms robust_cost: mean averages (all of GaitObjectiveTerms' numbers). */
+constexpr double GaitObjectiveTerms::*kAveragedTerms[] = {
+    &GaitObjectiveTerms::speed,          &GaitObjectiveTerms::fall,      &GaitObjectiveTerms::effort,
+    &GaitObjectiveTerms::cot,            &GaitObjectiveTerms::upright,   &GaitObjectiveTerms::head,
+    &GaitObjectiveTerms::heading,        &GaitObjectiveTerms::lateral,   &GaitObjectiveTerms::cost,
+    &GaitObjectiveTerms::mean_speed_mps, &GaitObjectiveTerms::simulated_time_s, &GaitObjectiveTerms::J_M_W,
+    &GaitObjectiveTerms::J_L_N2m2,       &GaitObjectiveTerms::cost_of_transport, &GaitObjectiveTerms::J_R_N2m2};
+
+/** robust_cost: mean. The terms of `first` (the run under `simulation`) and of a run under each `robust` setting,
+ *  averaged term by term; the status and message are those of the costliest run, prefixed with the setting. */
+GaitObjectiveTerms meanOfRuns(const GaitObjectiveTerms& first, const ModelDescription& model,
+                              const ControllerSetup& setup, const std::vector<SimulationOptions>& robust,
+                              const GaitObjective& objective, const std::vector<ControllerComponentFactory>& components) {
+  GaitObjectiveTerms mean = first, worst = first;
+  for (const SimulationOptions& o : robust) {
+    GaitObjectiveTerms t = evaluateController(model, setup, o, objective, components);
+    if (t.status == "interrupted") return t;  // a stop request: the sample is not finished
+    for (double GaitObjectiveTerms::*m : kAveragedTerms)
+      mean.*m += t.*m;
+    if (t.cost > worst.cost) {
+      t.message = "with " + toString(o.integrator) + " " + g17(o.fixed_step_s) + (t.message.empty() ? "" : ": " + t.message);
+      worst = t;
+    }
+  }
+  const double runs = 1.0 + static_cast<double>(robust.size());
+  for (double GaitObjectiveTerms::*m : kAveragedTerms)
+    mean.*m /= runs;
+  mean.failed = worst.failed;
+  mean.status = worst.status;
+  mean.message = worst.message;
+  return mean;
+}
+
+}  // namespace
+
 ControllerOptimizer::ControllerOptimizer(OptimizationScenario scenario, ControllerOptimizerOptions options)
     : scenario_(std::move(scenario)), options_(std::move(options)) {
   auto model = std::make_shared<const ModelDescription>([&] {
@@ -342,7 +394,8 @@ ControllerOptimizer::ControllerOptimizer(OptimizationScenario scenario, Controll
     return d;
   }());
   auto shared = std::make_shared<const OptimizationScenario>(scenario_);  // the evaluations' own copy
-  evaluation_ = [model, objective, sim, robust, fixedComponents, componentsFree, shared](
+  const RobustCost robustCost = scenario_.robust_cost;
+  evaluation_ = [model, objective, sim, robust, robustCost, fixedComponents, componentsFree, shared](
                     const Eigen::VectorXd& p, const ControllerSetup& setup) {
     const ModelDescription local = *model;  // no Simbody or model object is shared between threads
     std::vector<ControllerComponentFactory> components = fixedComponents;
@@ -354,6 +407,7 @@ ControllerOptimizer::ControllerOptimizer(OptimizationScenario scenario, Controll
       }
     }
     GaitObjectiveTerms worst = evaluateController(local, setup, sim, *objective, components);
+    if (robustCost == RobustCost::kMean) return meanOfRuns(worst, local, setup, robust, *objective, components);
     // Only samples that walk under the main setting are checked: the worst of several runs of a fallen sample
     // cannot rank it better.
     for (const SimulationOptions& o : robust) {
@@ -434,6 +488,7 @@ std::string ControllerOptimizer::fingerprint() const {
   f << ";simulation=" << simulationFingerprint(scenario_.simulation);
   f << ";robust_to=";
   for (const auto& o : scenario_.robust_to) f << simulationFingerprint(o) << ",";
+  if (scenario_.robust_cost == RobustCost::kMean) f << "/mean";  // absent (the default) in older fingerprints
   f << ";model=" << fileHash(scenario_.model_path);
   const ModelDescription model = loadModelDescription(scenario_.model_path);
   f << ";muscle_set=" << (model.muscle_set_path.empty() ? "none" : fileHash(model.muscle_set_path));
@@ -801,6 +856,7 @@ OptimizationResult ControllerOptimizer::run() {
         robust.push_back(leaf(toString(o.integrator), isFixedStep(o.integrator)
                                                           ? "fixed_step_s " + formatDoubleExact(o.fixed_step_s)
                                                           : "accuracy " + formatDoubleExact(o.accuracy)));
+      if (scenario_.robust_cost == RobustCost::kMean) robust.push_back(leaf("robust_cost", "mean"));
       prov.push_back({"robust_to", "", robust});
     }
     std::vector<ProvenanceEntry> freeValues;

@@ -45,6 +45,15 @@ struct FreeParameter {
   double lower = 0, upper = 0;  ///< bounds (file units; may be ∓infinity)
 };
 
+/** `simulation.robust_cost`: how the runs under `simulation` and `robust_to` make one sample's cost.
+ *  - kWorstWhenWalking (`worst_when_walking`, the default): a sample that walks the whole duration under
+ *    `simulation` is re-run under each `robust_to` setting and gets the terms of the costliest run; a sample that
+ *    falls is not re-run. Cheap early in a search, but blind to robustness until some sample walks.
+ *  - kMean (`mean`): every sample is run under every setting and its terms are the means over the runs. A
+ *    smoother objective for chaotic walkers (a falling 3D walker's fall time changes by seconds with a 4e-16 s
+ *    change of step, docs/walker3d.md): it rewards samples that walk longer under all settings at once. */
+enum class RobustCost { kWorstWhenWalking, kMean };
+
 /** A scenario file (`format: bioloco-scenario/1`, docs/optimizer.md), with its paths resolved and the initial
  *  controller loaded. */
 struct OptimizationScenario {
@@ -60,6 +69,8 @@ struct OptimizationScenario {
    *  (highest-cost) run, so the search cannot exploit one integrator's error. Measured: a controller optimized at
    *  a fixed 1/1200 s step alone walked 20 s there but fell after 2.6 s with see2 at 1e-3 (docs/optimizer.md). */
   std::vector<SimulationOptions> robust_to;
+  /** How the `robust_to` runs enter a sample's cost (`simulation.robust_cost`). */
+  RobustCost robust_cost = RobustCost::kWorstWhenWalking;
   GaitObjectiveWeights objective;
   int population_size = 16;      ///< λ
   int max_generations = 100;     ///< total generations of the run (resume counts those done); ≥ 1 for a new run
