@@ -230,6 +230,7 @@ TEST(BadInputCorpus, EveryScalarOfEveryShippedFileMutatedIsRefusedWithFileAndKey
   std::printf("[corpus] %zu numeric keys accept 1e308 (declared without an upper bound):%s\n",
               corpus.hugeAccepted.size(), huge.c_str());
   for (const std::string& f : corpus.failures) ADD_FAILURE() << f;
+  EXPECT_TRUE(corpus.hugeAccepted.empty()) << "numbers without an upper bound:" << huge;  // issue: bounded inputs
   if (std::getenv("BIOLOCO_CORPUS_LIST"))
     for (const std::string& a : corpus.accepted) std::printf("[corpus] accepted: %s\n", a.c_str());
   EXPECT_GT(corpus.counts[Outcome::kRefusedNamingKey], corpus.mutations / 2);

@@ -10,7 +10,6 @@ namespace {
 
 using S = ControllerSetup;
 using D = ControllerParameterDeclaration;
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 D number(const char* key, const char* symbol, const char* unit, double lo, double hi, const char* source,
          const char* meaning, double& (*ref)(S&)) {
@@ -56,7 +55,7 @@ D optional(D d, double fallback) {
 #define BIOLOCO_MEMBER(expr) [](S& s) -> auto& { return s.expr; }
 
 std::vector<D> makeTable() {
-  const double gain = 100;  // force and length gains: [0, 100]
+  const double gain = 100;  // force, length and PD gains: [0, 100] (per F/F0, per l/l_opt, per rad, s per rad)
   const char* kLengthOffset = "l_opt";
   std::vector<D> t = {
       optional(number("sample_rate_Hz", "1/h", "Hz", 500, 100000,
@@ -93,22 +92,22 @@ std::vector<D> makeTable() {
              "VAS inhibition per rad of knee over-extension", BIOLOCO_MEMBER(parameters.k_theta)),
       angle("stance.theta_k_off_deg", "θ_k^off", -30, 120, "§4.2 VAS (GH2010 φ_k,off = 170° inner angle)",
             "knee flexion below which an extending knee inhibits VAS", BIOLOCO_MEMBER(parameters.theta_k_off_rad)),
-      number("stance.trunk_pd.HAM.K_per_rad", "K_HAM", "1/rad", 0, kInf, "§4.2 HAM {u^Θ_HAM}_lead (GH2010 k_p)",
+      number("stance.trunk_pd.HAM.K_per_rad", "K_HAM", "1/rad", 0, gain, "§4.2 HAM {u^Θ_HAM}_lead (GH2010 k_p)",
              "trunk-lean PD gain of HAM, lead leg only; positive part", BIOLOCO_MEMBER(parameters.trunk_HAM.K_per_rad)),
-      number("stance.trunk_pd.HAM.D_s_per_rad", "D_HAM", "s/rad", 0, kInf, "§4.2 HAM u^Θ (GH2010 k_d)",
+      number("stance.trunk_pd.HAM.D_s_per_rad", "D_HAM", "s/rad", 0, gain, "§4.2 HAM u^Θ (GH2010 k_d)",
              "trunk-lean PD damping of HAM", BIOLOCO_MEMBER(parameters.trunk_HAM.D_s_per_rad)),
       angle("stance.trunk_pd.HAM.target_deg", "Θ_HAM", -180, 180, "§4.2 HAM u^Θ (GH2010 θ_ref = 6°)",
             "trunk-lean target of HAM (forward lean +)", BIOLOCO_MEMBER(parameters.trunk_HAM.target_rad)),
-      number("stance.trunk_pd.GLU.K_per_rad", "K_GLU", "1/rad", 0, kInf, "§4.2 GLU {u^Θ_GLU}_lead (GH2010 k_p)",
+      number("stance.trunk_pd.GLU.K_per_rad", "K_GLU", "1/rad", 0, gain, "§4.2 GLU {u^Θ_GLU}_lead (GH2010 k_p)",
              "trunk-lean PD gain of GLU, lead leg only; positive part", BIOLOCO_MEMBER(parameters.trunk_GLU.K_per_rad)),
-      number("stance.trunk_pd.GLU.D_s_per_rad", "D_GLU", "s/rad", 0, kInf, "§4.2 GLU u^Θ (GH2010 k_d)",
+      number("stance.trunk_pd.GLU.D_s_per_rad", "D_GLU", "s/rad", 0, gain, "§4.2 GLU u^Θ (GH2010 k_d)",
              "trunk-lean PD damping of GLU", BIOLOCO_MEMBER(parameters.trunk_GLU.D_s_per_rad)),
       angle("stance.trunk_pd.GLU.target_deg", "Θ_GLU", -180, 180, "§4.2 GLU u^Θ (GH2010 θ_ref = 6°)",
             "trunk-lean target of GLU", BIOLOCO_MEMBER(parameters.trunk_GLU.target_rad)),
-      number("stance.trunk_pd.HFL.K_per_rad", "K_HFL", "1/rad", 0, kInf, "§4.2 HFL {u^Θ_HFL}_lead (GH2010 k_p)",
+      number("stance.trunk_pd.HFL.K_per_rad", "K_HFL", "1/rad", 0, gain, "§4.2 HFL {u^Θ_HFL}_lead (GH2010 k_p)",
              "trunk-lean PD gain of HFL, lead leg only; negated negative part",
              BIOLOCO_MEMBER(parameters.trunk_HFL.K_per_rad)),
-      number("stance.trunk_pd.HFL.D_s_per_rad", "D_HFL", "s/rad", 0, kInf, "§4.2 HFL u^Θ (GH2010 k_d)",
+      number("stance.trunk_pd.HFL.D_s_per_rad", "D_HFL", "s/rad", 0, gain, "§4.2 HFL u^Θ (GH2010 k_d)",
              "trunk-lean PD damping of HFL", BIOLOCO_MEMBER(parameters.trunk_HFL.D_s_per_rad)),
       angle("stance.trunk_pd.HFL.target_deg", "Θ_d", -180, 180, "§4.2 HFL u^Θ; §4.3 Θ_d (GH2010 θ_ref = 6°)",
             "trunk-lean target of HFL, also Θ_d of the swing HFL law", BIOLOCO_MEMBER(parameters.trunk_HFL.target_rad)),
@@ -139,19 +138,19 @@ std::vector<D> makeTable() {
              "offset of that HAM length feedback", BIOLOCO_MEMBER(parameters.H_HAM)),
       number("swing.k_Theta", "k_Θ", "1/rad", 0, gain, "§4.3 HFL k_Θ·(Θ_lto − Θ_d) (GH2010 k_lean)",
              "HFL excitation per rad of trunk lean at lift-off beyond Θ_d", BIOLOCO_MEMBER(parameters.k_Theta)),
-      number("swing.sp_pd.VAS.K_per_rad", "K_VAS (SP)", "1/rad", 0, kInf, "§4.3 stance preparation VAS: q + u^θk_VAS",
+      number("swing.sp_pd.VAS.K_per_rad", "K_VAS (SP)", "1/rad", 0, gain, "§4.3 stance preparation VAS: q + u^θk_VAS",
              "knee PD gain of VAS in stance preparation; positive part", BIOLOCO_MEMBER(parameters.sp_VAS.K_per_rad)),
-      number("swing.sp_pd.VAS.D_s_per_rad", "D_VAS (SP)", "s/rad", 0, kInf, "§4.3 stance preparation VAS",
+      number("swing.sp_pd.VAS.D_s_per_rad", "D_VAS (SP)", "s/rad", 0, gain, "§4.3 stance preparation VAS",
              "knee PD damping of VAS in stance preparation", BIOLOCO_MEMBER(parameters.sp_VAS.D_s_per_rad)),
       angle("swing.sp_pd.VAS.target_deg", "θ_k (SP)", -180, 180, "§4.3 stance preparation VAS",
             "knee-flexion target of stance preparation", BIOLOCO_MEMBER(parameters.sp_VAS.target_rad)),
-      number("swing.sp_pd.GLU.K_per_rad", "K_GLU (SP)", "1/rad", 0, kInf, "§4.3 stance preparation GLU: q + u^θh_GLU",
+      number("swing.sp_pd.GLU.K_per_rad", "K_GLU (SP)", "1/rad", 0, gain, "§4.3 stance preparation GLU: q + u^θh_GLU",
              "hip PD gain of GLU toward θ_h; positive part", BIOLOCO_MEMBER(parameters.sp_GLU.K_per_rad)),
-      number("swing.sp_pd.GLU.D_s_per_rad", "D_GLU (SP)", "s/rad", 0, kInf, "§4.3 stance preparation GLU",
+      number("swing.sp_pd.GLU.D_s_per_rad", "D_GLU (SP)", "s/rad", 0, gain, "§4.3 stance preparation GLU",
              "hip PD damping of GLU", BIOLOCO_MEMBER(parameters.sp_GLU.D_s_per_rad)),
-      number("swing.sp_pd.HFL.K_per_rad", "K_HFL (SP)", "1/rad", 0, kInf, "§4.3 stance preparation HFL: q + u^θh_HFL",
+      number("swing.sp_pd.HFL.K_per_rad", "K_HFL (SP)", "1/rad", 0, gain, "§4.3 stance preparation HFL: q + u^θh_HFL",
              "hip PD gain of HFL toward θ_h; negated negative part", BIOLOCO_MEMBER(parameters.sp_HFL.K_per_rad)),
-      number("swing.sp_pd.HFL.D_s_per_rad", "D_HFL (SP)", "s/rad", 0, kInf, "§4.3 stance preparation HFL",
+      number("swing.sp_pd.HFL.D_s_per_rad", "D_HFL (SP)", "s/rad", 0, gain, "§4.3 stance preparation HFL",
              "hip PD damping of HFL", BIOLOCO_MEMBER(parameters.sp_HFL.D_s_per_rad)),
       angle("swing.theta_h0_deg", "θ_h0", -90, 120, "§4.3 θ_h, the base of the SIMBICON law (not in GH2010)",
             "hip-flexion target of stance preparation before balance feedback", BIOLOCO_MEMBER(parameters.theta_h0_rad)),
