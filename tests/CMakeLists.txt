@@ -27,6 +27,11 @@ if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/optimization/mpi_matches_threads.sh
       $<TARGET_FILE:bioloco_cli> ${MPIEXEC_EXECUTABLE} ${PROJECT_BINARY_DIR}/test_output/mpi)
   set_tests_properties(optimize_mpi_matches_threads PROPERTIES TIMEOUT 300)
+  # A SIGTERM to mpiexec stops every rank cleanly (exit 130, a checkpoint); --resume finishes as a straight run.
+  add_test(NAME optimize_mpi_stop_resumes
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/optimization/mpi_stop_resumes.sh
+      $<TARGET_FILE:bioloco_cli> ${MPIEXEC_EXECUTABLE} ${PROJECT_BINARY_DIR}/test_output/mpi_stop)
+  set_tests_properties(optimize_mpi_stop_resumes PROPERTIES TIMEOUT 300)
 endif()
 
 # The Python module's tests (tests/python, pytest): importable from the build tree, the CLI next to it to compare.

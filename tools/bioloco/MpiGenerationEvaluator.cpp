@@ -10,14 +10,14 @@
 namespace bioloco::cli {
 
 namespace {
-constexpr int kTermFields = 15;
+constexpr int kTermFields = 18;
 
 void pack(const GaitObjectiveTerms& t, double* f) {
   const double status = t.status == "ok" ? 0 : t.status == "fell" ? 1 : t.status == "unstable" ? 2
                       : t.status == "interrupted" ? 4 : t.status == "over_budget" ? 5 : 3;
   const double v[kTermFields] = {t.speed, t.fall, t.effort, t.cot, t.cost, t.failed ? 1.0 : 0.0, status,
                                  t.mean_speed_mps, t.simulated_time_s, t.J_M_W, t.J_L_N2m2, t.cost_of_transport,
-                                 t.upright, t.head, 1.0 /* filled */};
+                                 t.upright, t.head, t.heading, t.lateral, t.J_R_N2m2, 1.0 /* filled */};
   std::copy(v, v + kTermFields, f);
 }
 
@@ -31,7 +31,7 @@ GaitObjectiveTerms unpack(const double* f) {
   if (t.failed) t.message = "failed on another MPI rank (see that rank's log)";
   t.mean_speed_mps = f[7], t.simulated_time_s = f[8], t.J_M_W = f[9], t.J_L_N2m2 = f[10];
   t.cost_of_transport = f[11];
-  t.upright = f[12], t.head = f[13];
+  t.upright = f[12], t.head = f[13], t.heading = f[14], t.lateral = f[15], t.J_R_N2m2 = f[16];
   return t;
 }
 
@@ -50,7 +50,8 @@ std::vector<double> evaluateShare(const ControllerOptimizer& opt, const std::vec
   std::vector<double> out(static_cast<std::size_t>(lambda) * kTermFields, 0.0);
   for (int k : mine) {
     pack(terms[k], &out[static_cast<std::size_t>(k) * kTermFields]);
-    if (terms[k].failed && rank != 0)
+    // An interrupted sample is no failure: rank 0 discards the whole generation (docs/reliability.md).
+    if (terms[k].failed && rank != 0 && terms[k].status != "interrupted")
       std::fprintf(stderr, "[optimize rank %d] sample %d failed (%s): %s\n", rank, k, terms[k].status.c_str(),
                    terms[k].message.c_str());
   }
