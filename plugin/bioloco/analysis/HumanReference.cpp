@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "bioloco/io/NameList.h"
 #include "bioloco/io/CsvTable.h"
 #include "bioloco/io/InputError.h"
 #include "bioloco/analysis/GaitCycles.h"
@@ -93,8 +94,7 @@ HumanReference selectHumanReference(const std::string& spec, const std::string& 
                                     const std::string& gait) {
   if (spec.size() > 4 && spec.compare(spec.size() - 4, 4, ".csv") == 0) return loadHumanReference(spec);
   const std::vector<std::string> names = listHumanReferences(dir);
-  std::string list;
-  for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+  const std::string list = joinNames(names);
   if (spec != "auto") {
     if (std::find(names.begin(), names.end(), spec) == names.end())
       throw InputError("--reference: unknown '" + spec + "' in " + dir + " (there are: " + list + ", auto)");

@@ -1,4 +1,5 @@
 #include "bioloco/contact/GroundContactForce.h"
+#include "bioloco/io/NameList.h"
 #include "bioloco/core/StateValue.h"
 
 #include <stdexcept>
@@ -131,12 +132,10 @@ const GroundContactForce::Impl& GroundContactForce::impl() const { return implem
 int GroundContactForce::getNumPoints() const { return static_cast<int>(impl().points_.size()); }
 const GroundContactPoint& GroundContactForce::getPoint(int i) const { return impl().points_.at(i); }
 int GroundContactForce::getPointIndex(const std::string& name) const {
-  std::string known;
-  for (std::size_t i = 0; i < impl().points_.size(); ++i) {
+  for (std::size_t i = 0; i < impl().points_.size(); ++i)
     if (impl().points_[i].name == name) return static_cast<int>(i);
-    known += (known.empty() ? "" : ", ") + impl().points_[i].name;
-  }
-  throw std::out_of_range("no contact point '" + name + "'; known: " + known);
+  throw std::out_of_range("no contact point '" + name + "'; known: " +
+                          joinNames(impl().points_, [](const auto& p) { return p.name; }));
 }
 const GroundContactParameters& GroundContactForce::getParameters() const { return impl().p_; }
 const std::vector<GroundContactPointOutputs>& GroundContactForce::getOutputs(const State& s) const {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <random>
 
+#include "bioloco/io/NameList.h"
 #include "bioloco/core/CustomForceHandle.h"
 #include "bioloco/core/Units.h"
 #include "bioloco/io/InputError.h"
@@ -89,12 +90,10 @@ class BodyPush::Impl : public SimTK::Force::Custom::Implementation {
 };
 
 BodyPush::BodyPush(MusculoskeletalModel& model, const BodyPushParameters& p) : parameters_(p) {
-  if (!model.getDescription().findBody(p.body)) {
-    std::string known;
-    for (const auto& b : model.getDescription().bodies) known += (known.empty() ? "" : ", ") + b.name;
+  if (!model.getDescription().findBody(p.body))
     throw InputError((p.where.empty() ? std::string() : p.where + ": ") + "component '" + p.name + "': body '" +
-                     p.body + "' is not in model " + model.getDescription().file + "; known: " + known);
-  }
+                     p.body + "' is not in model " + model.getDescription().file + "; known: " +
+                     joinNames(model.getDescription().bodies, [](const auto& b) { return b.name; }));
   const SimTK::MobilizedBody& body = model.getBody(p.body);
   const SimTK::Vec3 station =
       p.at_com ? body.getDefaultMassProperties().getMassCenter() : p.station_m;

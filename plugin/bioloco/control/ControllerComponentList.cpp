@@ -1,5 +1,6 @@
 #include "bioloco/control/ControllerComponentList.h"
 
+#include "bioloco/io/NameList.h"
 #include "bioloco/io/InputError.h"
 
 namespace bioloco {
@@ -32,11 +33,9 @@ ControllerComponentList::Entry& ControllerComponentList::entry(const std::string
 }
 
 const ControllerComponentList::Entry& ControllerComponentList::entry(const std::string& component) const {
-  std::string known;
-  for (const Entry& e : entries_) {
+  for (const Entry& e : entries_)
     if (e.name == component) return e;
-    known += (known.empty() ? "" : ", ") + e.name;
-  }
+  const std::string known = joinNames(entries_, [](const Entry& e) { return e.name; });
   throw InputError("no controller component named '" + component + "'; the components are: " +
                    (known.empty() ? "(none)" : known));
 }

@@ -5,6 +5,7 @@
 #include <map>
 #include <mutex>
 
+#include "bioloco/io/NameList.h"
 #include "bioloco/control/ArmSwing.h"
 #include "bioloco/control/BodyPush.h"
 #include "bioloco/control/ControllerSetup.h"
@@ -133,7 +134,7 @@ ControllerComponentFactory parseControllerComponent(const YamlNode& entry, const
     std::lock_guard<std::mutex> lock(r.mutex);
     const auto it = r.parsers.find(type);
     if (it != r.parsers.end()) parser = it->second;
-    for (const auto& [t, p] : r.parsers) known += (known.empty() ? "" : ", ") + t;
+    known = joinNames(r.parsers, [](const auto& tp) { return tp.first; });
   }
   if (!parser) throw entry["type"].error("unknown component type '" + type + "'; known: include, " + known);
   return parser(entry, baseDir);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "bioloco/io/NameList.h"
 #include "bioloco/core/CustomForceHandle.h"
 #include "bioloco/core/Units.h"
 #include "bioloco/io/InputError.h"
@@ -130,12 +131,9 @@ JointPdServo::JointPdServo(MusculoskeletalModel& model, const JointPdServoParame
     heading_ = HeadingFrame(model.getBody(desc.gait->heading_body).getMobilizedBodyIndex());
   for (const PdServoParameters& s : parameters_.servos) {
     const std::string where = !s.where.empty() ? s.where + ": " : (source.empty() ? std::string() : source + ": ");
-    if (!desc.findCoordinate(s.coordinate)) {
-      std::string known;
-      for (const auto& c : model.getCoordinateNames()) known += (known.empty() ? "" : ", ") + c;
+    if (!desc.findCoordinate(s.coordinate))
       throw InputError(where + "component '" + parameters_.name + "': coordinate '" + s.coordinate +
-                       "' is not in model " + desc.file + "; known: " + known);
-    }
+                       "' is not in model " + desc.file + "; known: " + joinNames(model.getCoordinateNames()));
     coordinates_.push_back(model.getCoordinate(s.coordinate));
     swingMeasures_.push_back(resolve(model, s.global, where));
     stanceMeasures_.push_back(s.has_stance_global ? resolve(model, s.stance_global, where) : swingMeasures_.back());

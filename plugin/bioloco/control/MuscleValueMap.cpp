@@ -1,5 +1,6 @@
 #include "bioloco/control/MuscleValueMap.h"
 
+#include "bioloco/io/NameList.h"
 #include "bioloco/io/InputError.h"
 
 namespace bioloco {
@@ -26,8 +27,7 @@ void MuscleValueMap::set(const std::string& muscle, double value, const std::str
 
 double MuscleValueMap::require(const std::string& muscle, const std::string& why) const {
   if (const double* v = find(muscle)) return *v;
-  std::string listed;
-  for (const Entry& e : entries_) listed += (listed.empty() ? "" : ", ") + e.muscle;
+  const std::string listed = joinNames(entries_, [](const Entry& e) { return e.muscle; });
   throw InputError((location.empty() ? std::string("controller") : location) + ": key '" +
                    (key.empty() ? std::string("?") : key) + "': no value for muscle '" + muscle + "' (" + why +
                    "); listed: " + (listed.empty() ? "none" : listed));

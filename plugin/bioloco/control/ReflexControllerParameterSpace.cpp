@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "bioloco/io/NameList.h"
 #include "bioloco/control/ReflexControllerParameterTable.h"
 #include "bioloco/core/NumberFormat.h"
 #include "bioloco/io/EditDistance.h"
@@ -100,9 +101,7 @@ std::string ReflexControllerParameterSpace::resolveName(const ControllerSetup& s
       matches.push_back(p.name);
   if (matches.size() == 1) return matches.front();
   if (matches.empty()) unknown(setup, name);
-  std::string all;
-  for (const auto& m : matches) all += (all.empty() ? "" : ", ") + m;
-  throw InputError("controller parameter '" + name + "' is ambiguous: " + all + " (give the full name)");
+  throw InputError("controller parameter '" + name + "' is ambiguous: " + joinNames(matches) + " (give the full name)");
 }
 
 bool ReflexControllerParameterSpace::has(const ControllerSetup& setup, const std::string& name) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "bioloco/io/NameList.h"
 #include "bioloco/io/EditDistance.h"
 #include "bioloco/io/InputError.h"
 
@@ -14,12 +15,6 @@ const char* kJoints[] = {"hip", "knee", "ankle"};
 const ReflexRole kSwingInitiationRoles[] = {ReflexRole::VAS, ReflexRole::RF, ReflexRole::GLU, ReflexRole::HFL};
 
 std::string fileOf(const ModelDescription& m) { return m.file.empty() ? std::string("model") : m.file; }
-
-std::string join(const std::vector<std::string>& v) {
-  std::string out;
-  for (const auto& s : v) out += (out.empty() ? "" : ", ") + s;
-  return out;
-}
 
 int position(const std::vector<std::string>& v, const std::string& s) {
   const auto it = std::find(v.begin(), v.end(), s);
@@ -45,9 +40,9 @@ void checkLeg(const ModelDescription& model, std::size_t i) {
     if (position(L.muscles, toString(r)) < 0) missing.push_back(toString(r) + L.suffix);
   for (const auto& m : L.muscles) have.push_back(m + L.suffix);
   if (!missing.empty())
-    throw InputError(where + ": key '" + key + ".muscles': the reflex laws need the MTUs " + join(missing) +
+    throw InputError(where + ": key '" + key + ".muscles': the reflex laws need the MTUs " + joinNames(missing) +
                      " (roles SOL, TA, GAS, VAS, HAM, RF, GLU, HFL of Wang et al. 2012 §4); the leg has " +
-                     (have.empty() ? "none" : join(have)));
+                     (have.empty() ? "none" : joinNames(have)));
 }
 
 void checkMuscleNames(const MuscleValueMap& map, const MuscleSet& set, const std::string& set_path) {
@@ -62,7 +57,7 @@ void checkMuscleNames(const MuscleValueMap& map, const MuscleSet& set, const std
     throw InputError((e.location.empty() ? std::string("controller") : e.location) + ": key '" + map.key + "." +
                      e.muscle + "': the model's muscle set" + (set_path.empty() ? "" : " (" + set_path + ")") +
                      " has no muscle '" + e.muscle + "'" + (hint.empty() ? "" : "; did you mean '" + hint + "'?") +
-                     "; known: " + join(known));
+                     "; known: " + joinNames(known));
   }
 }
 

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "bioloco/io/NameList.h"
 #include "bioloco/io/AtomicFile.h"
 #include "bioloco/io/InputError.h"
 #include "bioloco/io/InputFile.h"
@@ -105,10 +106,8 @@ CsvTable CsvTable::read(const std::string& path) {
 std::size_t CsvTable::column(const std::string& name) const {
   for (std::size_t j = 0; j < columns_.size(); ++j)
     if (columns_[j] == name) return j;
-  std::string known;
-  for (const auto& c : columns_) known += (known.empty() ? "" : ", ") + c;
   throw InputError((source_.empty() ? std::string("CSV") : source_) + ": missing column '" + name +
-                   "'; columns: " + known);
+                   "'; columns: " + joinNames(columns_));
 }
 
 }  // namespace bioloco

@@ -1,6 +1,7 @@
 #include "bioloco/io/YamlNode.h"
 
 #include <cstdio>
+#include "bioloco/io/NameList.h"
 #include "bioloco/io/EditDistance.h"
 #include "bioloco/io/InputFile.h"
 
@@ -33,12 +34,6 @@ std::string formatDouble(double x) {
   std::ostringstream os;
   os << x;
   return os.str();
-}
-
-std::string joinKeys(const std::vector<std::string>& keys) {
-  std::string s;
-  for (const auto& k : keys) s += (s.empty() ? "" : ", ") + k;
-  return s;
 }
 
 }  // namespace
@@ -180,7 +175,7 @@ void YamlNode::expectKeys(const std::vector<std::string>& required, const std::v
       const std::string where = formatMark(impl_->file, kv.first.Mark());
       const std::string full = impl_->path.empty() ? key : impl_->path + "." + key;
       throw InputError(where + ": key '" + full + "': unknown key" + didYouMean(key, allowed) +
-                       "; allowed keys: " + joinKeys(allowed));
+                       "; allowed keys: " + joinNames(allowed));
     }
   }
   for (const auto& key : required)
@@ -253,7 +248,7 @@ std::string YamlNode::getChoice(const std::string& key, const std::vector<std::s
   const YamlNode n = (*this)[key];
   const std::string s = n.asString();
   if (std::find(allowed.begin(), allowed.end(), s) == allowed.end())
-    throw n.error("unknown value '" + s + "'" + didYouMean(s, allowed) + "; allowed: " + joinKeys(allowed));
+    throw n.error("unknown value '" + s + "'" + didYouMean(s, allowed) + "; allowed: " + joinNames(allowed));
   return s;
 }
 

@@ -1,4 +1,5 @@
 #include "bioloco/core/Units.h"
+#include "bioloco/io/NameList.h"
 #include "bioloco/model/ModelDescription.h"
 
 #include <algorithm>
@@ -300,11 +301,9 @@ ModelDescription parse(const YamlNode& root, const std::string& base_dir) {
         const YamlNode ms = sequence(l, "muscles");
         for (std::size_t k = 0; k < ms.size(); ++k) {
           const std::string name = ms[k].asString();
-          if (!d.muscle_set.find(name)) {
-            std::string known;
-            for (const auto& p : d.muscle_set.muscles) known += (known.empty() ? "" : ", ") + p.name;
-            throw ms[k].error("muscle set has no MTU '" + name + "'; known: " + known);
-          }
+          if (!d.muscle_set.find(name))
+            throw ms[k].error("muscle set has no MTU '" + name + "'; known: " +
+                              joinNames(d.muscle_set.muscles, [](const auto& p) { return p.name; }));
           leg.muscles.push_back(name);
         }
       } else {
@@ -446,8 +445,7 @@ MusculotendonParameters mtuParameters(const ModelDescription& d, const std::stri
         return p;
       }
   const std::vector<std::string> names = mtuNames(d);
-  std::string known;
-  for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+  const std::string known = joinNames(names);
   throw InputError("model '" + d.name + "': no MTU '" + mtu + "'" + didYouMean(mtu, names) +
                    "; MTUs: " + (known.empty() ? "(none)" : known));
 }
@@ -462,12 +460,11 @@ void applyMuscleStrength(const YamlNode& s, ModelDescription* d) {
   if (!s.isMap()) throw s.error("expected a map from muscle-set names to F0 factors, e.g. {GAS: 0.25}");
   for (const std::string& type : s.keys()) {
     MusculotendonParameters* found = nullptr;
-    std::string known;
-    for (auto& mp : d->muscle_set.muscles) {
+    for (auto& mp : d->muscle_set.muscles)
       if (mp.name == type) found = &mp;
-      known += (known.empty() ? "" : ", ") + mp.name;
-    }
-    if (!found) throw s[type].error("unknown muscle type '" + type + "' in " + d->muscle_set_path + "; known: " + known);
+    if (!found)
+      throw s[type].error("unknown muscle type '" + type + "' in " + d->muscle_set_path + "; known: " +
+                          joinNames(d->muscle_set.muscles, [](const auto& mp) { return mp.name; }));
     found->max_isometric_force_N *= s.getDouble(type, {0.0, 10.0, true});
   }
 }

@@ -1,4 +1,5 @@
 #include "bioloco/core/Units.h"
+#include "bioloco/io/NameList.h"
 #include "bioloco/model/MusculoskeletalModel.h"
 
 #include <algorithm>
@@ -40,16 +41,10 @@ MobilizedBody makeMobilizer(MobilizedBody& parent, const BodyDescription& d) {
 }
 
 template <class Map>
-std::string knownKeys(const Map& m) {
-  std::string s;
-  for (const auto& kv : m) s += (s.empty() ? "" : ", ") + kv.first;
-  return s;
-}
-
-template <class Map>
 const typename Map::mapped_type& lookup(const Map& m, const std::string& key, const char* what) {
   const auto it = m.find(key);
-  if (it == m.end()) throw std::out_of_range(std::string("no ") + what + " '" + key + "'; known: " + knownKeys(m));
+  if (it == m.end()) throw std::out_of_range(std::string("no ") + what + " '" + key + "'; known: " +
+                                             joinNames(m, [](const auto& kv) { return kv.first; }));
   return it->second;
 }
 
@@ -163,23 +158,19 @@ bool MusculoskeletalModel::isRotational(const std::string& name) const {
 }
 
 int MusculoskeletalModel::getMuscleChannel(const std::string& name) const {
-  std::string known;
-  for (std::size_t i = 0; i < muscles_.size(); ++i) {
+  for (std::size_t i = 0; i < muscles_.size(); ++i)
     if (muscles_[i].getParameters().name == name) return static_cast<int>(i);
-    known += (known.empty() ? "" : ", ") + muscles_[i].getParameters().name;
-  }
-  throw std::out_of_range("no MTU '" + name + "'; known: " + known);
+  throw std::out_of_range("no MTU '" + name + "'; known: " +
+                          joinNames(muscles_, [](const auto& m) { return m.getParameters().name; }));
 }
 const MusculotendonForce& MusculoskeletalModel::getMuscle(const std::string& name) const {
   return muscles_[getMuscleChannel(name)];
 }
 const SoftJointLimitForce& MusculoskeletalModel::getSoftLimit(const std::string& coordinate) const {
-  std::string known;
-  for (const auto& l : limits_) {
+  for (const auto& l : limits_)
     if (l.getCoordinate().name() == coordinate) return l;
-    known += (known.empty() ? "" : ", ") + l.getCoordinate().name();
-  }
-  throw std::out_of_range("no soft limit on '" + coordinate + "'; known: " + known);
+  throw std::out_of_range("no soft limit on '" + coordinate + "'; known: " +
+                          joinNames(limits_, [](const auto& l) { return l.getCoordinate().name(); }));
 }
 double MusculoskeletalModel::getJointSpringTorque(const SimTK::State& s, const std::string& coordinate) const {
   const SimTK::Force::MobilityLinearSpring& spring = lookup(springs_, coordinate, "joint spring on coordinate");

@@ -4,17 +4,10 @@
 #include <cmath>
 #include <cstdio>
 
+#include "bioloco/io/NameList.h"
 #include "bioloco/io/InputError.h"
 
 namespace bioloco {
-
-namespace {
-std::string join(const std::vector<std::string>& v) {
-  std::string s;
-  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
-  return s;
-}
-}  // namespace
 
 const std::vector<std::string>& metabolicStateColumns() {
   static const std::vector<std::string> c = {
@@ -41,8 +34,8 @@ CsvTable metabolicRatesTable(const MetabolicEnergyModel& met, const CsvTable& in
     else col.push_back(std::size_t(it - have.begin()));
   }
   if (!missing.empty())
-    throw InputError(source + ": missing column" + (missing.size() > 1 ? "s " : " ") + join(missing) +
-                     " (needed: " + join(names) + "; found: " + join(have) + ")");
+    throw InputError(source + ": missing column" + (missing.size() > 1 ? "s " : " ") + joinNames(missing) +
+                     " (needed: " + joinNames(names) + "; found: " + joinNames(have) + ")");
   auto value = [&](std::size_t row, const char* name) {
     const std::size_t k = std::size_t(std::find(names.begin(), names.end(), name) - names.begin());
     return in.at(row, col.at(k));

@@ -1,4 +1,5 @@
 #include "bioloco/core/Units.h"
+#include "bioloco/io/NameList.h"
 #include "bioloco/muscle/MuscleSet.h"
 
 #include <cmath>
@@ -146,9 +147,8 @@ const MusculotendonParameters* MuscleSet::find(const std::string& n) const {
 
 const MusculotendonParameters& MuscleSet::get(const std::string& n) const {
   if (const auto* m = find(n)) return *m;
-  std::string known;
-  for (const auto& m : muscles) known += (known.empty() ? "" : ", ") + m.name;
-  throw InputError("unknown muscle '" + n + "' in muscle set '" + name + "'; known muscles: " + known);
+  throw InputError("unknown muscle '" + n + "' in muscle set '" + name + "'; known muscles: " +
+                   joinNames(muscles, [](const auto& m) { return m.name; }));
 }
 
 void applyMuscleOptions(const YamlNode& o, MuscleCurveParameters* c) {

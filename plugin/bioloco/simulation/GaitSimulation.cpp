@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "bioloco/io/NameList.h"
 #include "bioloco/control/ReflexControllerComponent.h"
 #include "bioloco/core/Units.h"
 #include "bioloco/io/InputError.h"
@@ -105,8 +106,7 @@ void GaitSimulation::build(const ModelDescription& desc, const ControllerDescrip
   // Check the initial state's coordinate names now, with the file name in the message.
   for (const auto& [name, v] : initial_.joints_deg)
     if (!desc.findCoordinate(name)) {
-      std::string known;
-      for (const auto& c : desc.coordinates) known += (known.empty() ? "" : ", ") + c.name;
+      const std::string known = joinNames(desc.coordinates, [](const auto& c) { return c.name; });
       const std::string file = controllers.file.empty() ? "controller" : controllers.file;
       std::string where = file;  // FILE:LINE:COL of the key when the file says where
       try {
