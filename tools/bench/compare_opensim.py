@@ -58,9 +58,9 @@ def bioloco_env(args):
     return env
 
 
-def run_bioloco(args, out, record, integrator, accuracy=None, step=None):
+def run_bioloco(args, out, record, integrator, accuracy=None, step=None, duration=None):
     cmd = ["nice", args.bioloco, "simulate", args.model, "--controller", args.controller,
-           "--duration", str(args.duration), "--out", out, "--record-interval", str(record),
+           "--duration", repr(duration if duration is not None else args.duration), "--out", out, "--record-interval", str(record),
            "--integrator", integrator]
     if accuracy is not None:
         cmd += ["--accuracy", str(accuracy)]
@@ -449,18 +449,24 @@ def main():
                     "see2_fixed"),
                    ("rkm", f"RungeKuttaMerson, accuracy {args.accuracy:g}", args.accuracy, None, "rkm")]
     bl_rtf = {}
-    for integ, label, acc, step, key in bl_settings:
-        best = None
-        for i in range(args.repeats):
-            s, wall = run_bioloco(args, os.path.join(work, f"bioloco_{integ}_{i}"), 0, integ, acc, step)
-            cand = (float(s["real_time_factor"]), wall, s)
-            if best is None or cand[0] > best[0]:
-                best = cand
-        rtf, wall, s = best
-        sim_t = float(s.get("simulated_time_s", s.get("duration_s", args.duration)))
-        bl_rtf[key] = rtf
-        rows.append(["bioloco", label, sim_t, sim_t / rtf, wall, rtf, None, s.get("status", "?")])
-        print(f"bioloco {label}: {rtf:.2f}x real time (best of {args.repeats}), status {s.get('status')}", flush=True)
+
+    def time_bioloco(duration, tag):
+        for integ, label, acc, step, key in bl_settings:
+            best = None
+            for i in range(args.repeats):
+                s, wall = run_bioloco(args, os.path.join(work, f"bioloco_{integ}_{tag}_{i}"), 0, integ, acc, step,
+                                      duration)
+                cand = (float(s["real_time_factor"]), wall, s)
+                if best is None or cand[0] > best[0]:
+                    best = cand
+            rtf, wall, s = best
+            sim_t = float(s.get("simulated_time_s", duration))
+            bl_rtf[(key, tag)] = rtf
+            rows.append(["bioloco", label, sim_t, sim_t / rtf, wall, rtf, None, s.get("status", "?")])
+            print(f"bioloco {label}, {sim_t:g} s: {rtf:.2f}x real time (best of {args.repeats}), "
+                  f"status {s.get('status')}", flush=True)
+
+    time_bioloco(args.duration, "full")
 
     # 2. OpenSim model from the same YAML
     excit = {}
@@ -493,6 +499,7 @@ def main():
     arm_report = moment_arm_errors(om, state, paths, coord_objs, ts, model)
 
     init_state = osim.State(state)
+    osim_rows = []
     for key in [k.strip() for k in args.integrators.split(",") if k.strip()]:
         best = None
         for i in range(args.repeats):
@@ -503,14 +510,25 @@ def main():
         rtf = best["t_end"] / best["wall"] if best["wall"] > 0 else float("nan")
         label = (f"SemiExplicitEuler2, fixed 1/{round(1 / args.fixed_step)} s" if key == "see2_fixed"
                  else f"RungeKuttaMerson, accuracy {args.accuracy:g}")
-        ratio = bl_rtf.get(key, float("nan")) / rtf if rtf > 0 else float("nan")
         up = best["t_fall"] if best["t_fall"] is not None else best["t_end"]
+        osim_rows.append((key, rtf, best["t_end"]))
         rows.append([f"OpenSim 4.6 ({'Millard2012Equilibrium' if args.muscle == 'millard' else 'DeGrooteFregly2016'})",
-                     label, best["t_end"], best["wall"], best["wall"], rtf, ratio,
+                     label, best["t_end"], best["wall"], best["wall"], rtf, None,
                      f"{best['status']}; up {up:.2f} s"])
         print(f"OpenSim {label}: {best['t_end']:.3f} s simulated in {best['wall']:.3f} s: {rtf:.2f}x real time "
               f"({best['status']}, pelvis above {args.fall_height} m for {up:.2f} s)", flush=True)
 
+    # bioloco again over the simulated time OpenSim reached (short runs include bioloco's set-up in its factor)
+    t_same = min((t for _, _, t in osim_rows), default=args.duration)
+    if 0 < t_same < args.duration - 1e-9:
+        time_bioloco(t_same, "same")
+    for row in rows:
+        if row[0].startswith("OpenSim"):
+            key = "see2_fixed" if row[1].startswith("SemiExplicit") else "rkm"
+            rtf = row[5]
+            full = bl_rtf.get((key, "full"), float("nan")) / rtf if rtf > 0 else float("nan")
+            same = bl_rtf.get((key, "same"), bl_rtf.get((key, "full"), float("nan"))) / rtf if rtf > 0 else float("nan")
+            row[6] = (full, same)
     md = format_table(args, rows, rec_summary, t_build, kc, arm_report)
     print(md)
     if args.out_md:
@@ -618,11 +636,15 @@ def format_table(args, rows, rec_summary, t_build, kc, arm_report):
              f"every {args.record_interval:g} s, stopped once the pelvis is below {args.fall_height:g} m.")
     L.append("")
     L.append("| engine | integrator | simulated s | wall s (integration) | wall s (process) | real-time factor "
-             "| bioloco/OpenSim | note |")
-    L.append("|---|---|---|---|---|---|---|---|")
+             "| bioloco/OpenSim, bioloco's full run | bioloco/OpenSim, same simulated time | note |")
+    L.append("|---|---|---|---|---|---|---|---|---|")
     for e, integ, sim, wall, wproc, rtf, ratio, note in rows:
-        L.append(f"| {e} | {integ} | {sim:.3f} | {wall:.3f} | {wproc:.3f} | {rtf:.2f} | "
-                 f"{'' if ratio is None else f'{ratio:.1f}'} | {note} |")
+        r1, r2 = ("", "") if ratio is None else (f"{ratio[0]:.1f}", f"{ratio[1]:.1f}")
+        L.append(f"| {e} | {integ} | {sim:.3f} | {wall:.3f} | {wproc:.3f} | {rtf:.2f} | {r1} | {r2} | {note} |")
+    L.append("")
+    L.append("Ratios are of real-time factors with the matching integrator (bioloco's fixed-step semi-explicit Euler "
+             "against OpenSim's SemiExplicitEuler2 at the same fixed step; RungeKuttaMerson against "
+             "RungeKuttaMerson at the same accuracy).")
     L.append("")
     L.append(f"Contact stiffness (SmoothSphereHalfSpaceForce, calibrated): {kc:.4g}; sphere radius "
              f"{args.sphere_radius:g} m; friction transition velocity {args.transition_velocity:g} m/s.")
