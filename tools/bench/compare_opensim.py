@@ -422,7 +422,9 @@ def main():
                          "DeGrooteFregly2016Muscle (explicit tendon-force state)")
     ap.add_argument("--fixed-step", type=float, default=1 / 1200)
     ap.add_argument("--accuracy", type=float, default=1e-3)
-    ap.add_argument("--integrators", default="see2_fixed,rkm", help="OpenSim integrators: see2_fixed,rkm")
+    ap.add_argument("--integrators", default="see2_fixed,see2_fixed_2x,rkm",
+                    help="OpenSim integrators: see2_fixed (SemiExplicitEuler2 at --fixed-step), see2_fixed_2x (at twice "
+                         "it: substeps of --fixed-step), rkm (RungeKuttaMerson at --accuracy)")
     ap.add_argument("--fall-height", type=float, default=0.6, help="pelvis (hip) height below which it has fallen")
     ap.add_argument("--chunk", type=float, default=0.05, help="OpenSim integrates in chunks of this to check falls")
     ap.add_argument("--sphere-radius", type=float, default=0.02)
@@ -508,8 +510,10 @@ def main():
             if best is None or res["wall"] < best["wall"]:
                 best = res
         rtf = best["t_end"] / best["wall"] if best["wall"] > 0 else float("nan")
-        label = (f"SemiExplicitEuler2, fixed 1/{round(1 / args.fixed_step)} s" if key == "see2_fixed"
-                 else f"RungeKuttaMerson, accuracy {args.accuracy:g}")
+        label = {"see2_fixed": f"SemiExplicitEuler2, fixed 1/{round(1 / args.fixed_step)} s",
+                 "see2_fixed_2x": f"SemiExplicitEuler2, fixed 1/{round(1 / (2 * args.fixed_step))} s "
+                                  f"(substeps 1/{round(1 / args.fixed_step)} s)",
+                 "rkm": f"RungeKuttaMerson, accuracy {args.accuracy:g}"}[key]
         up = best["t_fall"] if best["t_fall"] is not None else best["t_end"]
         osim_rows.append((key, rtf, best["t_end"]))
         rows.append([f"OpenSim 4.6 ({'Millard2012Equilibrium' if args.muscle == 'millard' else 'DeGrooteFregly2016'})",
@@ -524,7 +528,7 @@ def main():
         time_bioloco(t_same, "same")
     for row in rows:
         if row[0].startswith("OpenSim"):
-            key = "see2_fixed" if row[1].startswith("SemiExplicit") else "rkm"
+            key = "see2_fixed" if row[1].startswith("SemiExplicit") else "rkm"   # both SE2 rows vs fixed_see
             rtf = row[5]
             full = bl_rtf.get((key, "full"), float("nan")) / rtf if rtf > 0 else float("nan")
             same = bl_rtf.get((key, "same"), bl_rtf.get((key, "full"), float("nan"))) / rtf if rtf > 0 else float("nan")
@@ -586,9 +590,11 @@ def integrate(om, state, key, args):
     mgr.setWriteToStorage(False)
     mgr.setRecordStatesTrajectory(False)
     mgr.setPerformAnalyses(False)
-    if key == "see2_fixed":
+    if key in ("see2_fixed", "see2_fixed_2x"):
+        # Simbody's SemiExplicitEuler2Integrator takes two half steps (plus a big one for its error estimate) per
+        # step, so at 2x the step its substeps equal bioloco's fixed semi-explicit Euler steps (Simbody docs).
         mgr.setIntegratorMethod(osim.Manager.IntegratorMethod_SemiExplicitEuler2)
-        mgr.setIntegratorFixedStepSize(args.fixed_step)
+        mgr.setIntegratorFixedStepSize(args.fixed_step * (2 if key == "see2_fixed_2x" else 1))
     elif key == "rkm":
         mgr.setIntegratorMethod(osim.Manager.IntegratorMethod_RungeKuttaMerson)
         mgr.setIntegratorAccuracy(args.accuracy)
@@ -643,7 +649,7 @@ def format_table(args, rows, rec_summary, t_build, kc, arm_report):
         L.append(f"| {e} | {integ} | {sim:.3f} | {wall:.3f} | {wproc:.3f} | {rtf:.2f} | {r1} | {r2} | {note} |")
     L.append("")
     L.append("Ratios are of real-time factors with the matching integrator (bioloco's fixed-step semi-explicit Euler "
-             "against OpenSim's SemiExplicitEuler2 at the same fixed step; RungeKuttaMerson against "
+             "against OpenSim's SemiExplicitEuler2, whose steps are two substeps; RungeKuttaMerson against "
              "RungeKuttaMerson at the same accuracy).")
     L.append("")
     L.append(f"Contact stiffness (SmoothSphereHalfSpaceForce, calibrated): {kc:.4g}; sphere radius "
