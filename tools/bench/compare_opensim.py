@@ -29,6 +29,7 @@ Run (from the repository root; OpenSim 4.6 from PyPI in a venv):
   .venv-osim/bin/python tools/bench/compare_opensim.py --bioloco build/tools/bioloco --duration 10 \\
       --repeats 3 --out-md /tmp/compare_opensim.md
 (--bioloco-lib DIR adds DIR to LD_LIBRARY_PATH for the bioloco process; default: <bioloco's dir>/../plugin.)
+COMPARE_OPENSIM_DEBUG=1 prints OpenSim's full message when an integration stops.
 
 Sources: Geyer H, Herr H (2010) IEEE TNSRE 18(3):263-273 (model, moment-arm and length laws); Millard M,
 Uchida T, Seth A, Delp SL (2013) J Biomech Eng 135(2):021005 (Millard2012EquilibriumMuscle); De Groote F et al.
