@@ -439,6 +439,8 @@ def main():
     os.makedirs(work, exist_ok=True)
 
     import opensim as osim
+    osim.Logger.removeFileSink()      # no opensim.log in the working directory
+    osim.Logger.setLevelString("warn")
     model, mset = load_model(args.model)
 
     # 1. bioloco: one recorded run (excitations, initial state), then timed summary-only runs.
