@@ -18,7 +18,31 @@ option(BIOLOCO_WITH_PYTHON "Build the bioloco Python module (tools/python; requi
 
 include(GNUInstallDirs)
 
-find_package(Simbody 3.7 REQUIRED)
+# Simbody: Debian's libsimbody-dev (built without NDEBUG) unless BIOLOCO_FAST_SIMBODY_PREFIX names an optimized
+# Simbody 3.7 built by tools/build_fast_simbody.sh (-O3 -DNDEBUG; tools/build.sh --fast-simbody; docs/benchmarks.md).
+set(BIOLOCO_FAST_SIMBODY_PREFIX "" CACHE PATH
+    "Prefix of an optimized Simbody 3.7 from tools/build_fast_simbody.sh; empty: Debian's libsimbody-dev")
+if(NOT "${BIOLOCO_FAST_SIMBODY_PREFIX}" STREQUAL "${BIOLOCO_SIMBODY_PREFIX_USED}")
+  unset(Simbody_DIR CACHE)  # another Simbody than the cached one
+  set(BIOLOCO_SIMBODY_PREFIX_USED "${BIOLOCO_FAST_SIMBODY_PREFIX}" CACHE INTERNAL "")
+endif()
+if(BIOLOCO_FAST_SIMBODY_PREFIX)
+  if(NOT EXISTS "${BIOLOCO_FAST_SIMBODY_PREFIX}/share/bioloco-fast-simbody.txt")
+    message(FATAL_ERROR "BIOLOCO_FAST_SIMBODY_PREFIX=${BIOLOCO_FAST_SIMBODY_PREFIX} holds no Simbody built by "
+                        "tools/build_fast_simbody.sh (no share/bioloco-fast-simbody.txt): run that script first")
+  endif()
+  find_package(Simbody 3.7 REQUIRED CONFIG PATHS "${BIOLOCO_FAST_SIMBODY_PREFIX}" NO_DEFAULT_PATH)
+  # Simbody's compiled layout depends on NDEBUG (plugin/CMakeLists.txt): this build has it, so bioloco and every
+  # consumer compile with it; installed binaries keep the prefix in their RUNPATH, since the Debian library has the
+  # same soname.
+  set(BIOLOCO_SIMBODY_NDEBUG ON)
+  set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
+  file(STRINGS "${BIOLOCO_FAST_SIMBODY_PREFIX}/share/bioloco-fast-simbody.txt" _fast_simbody LIMIT_COUNT 1)
+  message(STATUS "bioloco: optimized Simbody from ${BIOLOCO_FAST_SIMBODY_PREFIX} (${_fast_simbody})")
+else()
+  find_package(Simbody 3.7 REQUIRED)
+  set(BIOLOCO_SIMBODY_NDEBUG OFF)
+endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Ceres REQUIRED)
 find_package(yaml-cpp REQUIRED)

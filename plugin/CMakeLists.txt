@@ -17,8 +17,13 @@ target_link_libraries(bioloco
 target_compile_options(bioloco PRIVATE -Wall -Wextra -Wno-unused-parameter)
 # Debian's Simbody 3.7 is built without NDEBUG, and the layout of SimTK::CacheEntryInfo (StateImpl.h) depends
 # on NDEBUG: code that includes Simbody headers with -DNDEBUG (CMake's Release default) corrupts the heap in
-# System::realizeTopology(). Every target that links bioloco therefore compiles with NDEBUG undefined.
-target_compile_options(bioloco PUBLIC -UNDEBUG)
+# System::realizeTopology(). Every target that links bioloco therefore compiles with NDEBUG as Simbody was built:
+# undefined for Debian's library, defined for the optimized build (BIOLOCO_FAST_SIMBODY_PREFIX).
+if(BIOLOCO_SIMBODY_NDEBUG)
+  target_compile_options(bioloco PUBLIC -DNDEBUG)
+else()
+  target_compile_options(bioloco PUBLIC -UNDEBUG)
+endif()
 if(BIOLOCO_WITH_VTK)
   target_link_libraries(bioloco PRIVATE ${VTK_LIBRARIES})
   target_compile_definitions(bioloco PUBLIC BIOLOCO_WITH_VTK=1)

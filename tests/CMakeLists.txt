@@ -21,6 +21,11 @@ add_test(NAME install_consumer
     -DPYTHON_MODULE_DIR=${BIOLOCO_PYTHON_INSTALL_DIR}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_check.cmake)
 
+# The binaries load the Simbody they were compiled for (Debian's or the optimized build: the same soname).
+add_test(NAME simbody_library_loaded
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/support/simbody_loaded.sh $<TARGET_FILE:bioloco_cli>
+    "${BIOLOCO_FAST_SIMBODY_PREFIX}")
+
 # Distributed optimization: 2 MPI ranks give the same result as 2 threads (Open MPI, --oversubscribe).
 if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
   add_test(NAME optimize_mpi_matches_threads

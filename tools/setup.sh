@@ -1,7 +1,17 @@
 #!/usr/bin/env bash
 # Installs bioloco's Debian 12 build and run dependencies. Idempotent: packages that are already
 # installed are skipped, so a second run costs a dpkg query only. Run as root (or with sudo).
+# Usage: tools/setup.sh [--fast-simbody]   (--fast-simbody: also build the optimized Simbody of
+#   tools/build_fast_simbody.sh, for tools/build.sh --fast-simbody)
 set -euo pipefail
+fast=0
+for a in "$@"; do
+  case "$a" in
+    --fast-simbody) fast=1 ;;
+    *) echo "tools/setup.sh: unknown option '$a' (known: --fast-simbody)" >&2; exit 2 ;;
+  esac
+done
+here="$(cd "$(dirname "$0")" && pwd)"
 
 packages=(
   build-essential cmake ninja-build ccache pkg-config
@@ -19,12 +29,12 @@ done
 
 if [ ${#missing[@]} -eq 0 ]; then
   echo "[setup] all ${#packages[@]} Debian packages present"
-  exit 0
+else
+  SUDO=""
+  if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+  echo "[setup] installing: ${missing[*]}"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+  echo "[setup] done"
 fi
-
-SUDO=""
-if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
-echo "[setup] installing: ${missing[*]}"
-$SUDO apt-get update -qq
-DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
-echo "[setup] done"
+if [ "$fast" -eq 1 ]; then bash "$here/build_fast_simbody.sh"; fi
