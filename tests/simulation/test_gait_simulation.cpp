@@ -183,7 +183,11 @@ TEST(SimulateCommand, UnstableRunSaysSoAndExitsWith1) {
             1);
   const std::string summary = read(dir + "/summary.yaml");
   EXPECT_NE(summary.find("status: unstable"), std::string::npos) << summary;
-  EXPECT_NE(summary.find("integrator failure"), std::string::npos) << summary;
+  // Debian's Simbody throws inside the step ("integrator failure"); an optimized (NDEBUG) Simbody steps on and
+  // the run's own check finds the state non-finite at the chunk's end. Either way the cause is named.
+  EXPECT_TRUE(summary.find("integrator failure") != std::string::npos ||
+              summary.find("non-finite state at t = ") != std::string::npos)
+      << summary;
   // The state that went non-finite first is named instead of a guess at the cause.
   EXPECT_NE(summary.find("first non-finite: soft joint limit of ankle_"), std::string::npos) << summary;
   EXPECT_EQ(summary.find("stiff model?"), std::string::npos) << summary;

@@ -104,7 +104,10 @@ TEST(NonFiniteRun, AnUnstableRunNamesTheStateThatWentNonFiniteFirst) {
   // Measured: "integrator failure at t = 0.126250 s: … Inertia matrix contains a NaN. …; first non-finite: soft
   // joint limit of ankle_r: integral of torque squared became non-finite at t = 0.126250 s (z[48] = inf; 2 of 72
   // state entries non-finite; also soft joint limit of ankle_l: integral of torque squared)".
-  EXPECT_TRUE(contains(s.reason, "integrator failure at t = ")) << s.reason;
+  // (Debian's Simbody; an optimized NDEBUG Simbody has no NaN check in the step, and the run's own check at the
+  // chunk's end says "non-finite state at t = 0.130000 s; first non-finite: …" with the same diagnosis.)
+  EXPECT_TRUE(contains(s.reason, "integrator failure at t = ") || contains(s.reason, "non-finite state at t = "))
+      << s.reason;
   EXPECT_TRUE(contains(s.reason, "; first non-finite: soft joint limit of ankle_")) << s.reason;
   EXPECT_TRUE(contains(s.reason, "became non-finite at t = 0.12")) << s.reason;
   EXPECT_FALSE(contains(s.reason, "stiff model?")) << s.reason;  // the named cause replaces the guess
