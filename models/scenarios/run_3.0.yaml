@@ -1,21 +1,11 @@
-# Running at 3.0 m/s (paper Table 1 "run", section 6) on the default GH2010 walker, from the fastest walker
-# (vfwalk_1.75.yaml) with the paper's running initialization: the initial G_GAS and G_SOL doubled (vfwalk's
-# 1.3104 and 1.5402) and an initial forward speed of 3.05 m/s (`initial:`, docs/optimizer.md). Swing initiation
-# starts on d~ > d_SI (paper section 4.2: "for running we found it necessary to enter into swing initiation using the
-# d~ > d~SI condition, rather than just wait for double stance"): vfwalk's d_SI is 9.3, i.e. off, so it starts at
-# 0.25 leg lengths (the COM a quarter leg length ahead of the stance ankle, before a 3 m/s toe-off at ~0.4).
-# A first run from d_SI 9.3 (164 generations) found only walking at 1.5 m/s that fell at 8.5 s. Every parameter of
-# nwalk's scenario is free. The fall weight is raised so that falling never pays: w_fall >= w_speed * v*^2 = 900.
+# Running at 3.0 m/s, stage 2 of 2 (paper Table 1 "run", section 6): the paper's 10 s evaluations, from stage 1's
+# controller (run_3.0_stage1.yaml: 3 s evaluations from vfwalk_1.75 with the paper's running initialization; why
+# two stages: run_3.0_stage1.yaml's header). Every parameter of nwalk's scenario is free.
 # Run: bioloco optimize models/scenarios/run_3.0.yaml --out results/opt_run_3.0 --threads 2
 format: bioloco-scenario/1
 name: run_3.0
 model: ../gh2010_walker.yaml
-controller: ../controllers/vfwalk_1.75.yaml
-initial:
-  stance.G_GAS: 2.620710715573562
-  stance.G_SOL: 3.080448036485428
-  initial_state.pelvis_vx_mps: 3.05
-  stance.d_SI: 0.25
+controller: ../controllers/run_3.0_stage1.yaml
 
 simulation:
   duration_s: 10               # the paper's evaluation length
@@ -39,9 +29,9 @@ objective:
 
 cmaes:
   population_size: 16
-  max_generations: 300
-  seed: 30
-  sigma: 0.5
+  max_generations: 200
+  seed: 31
+  sigma: 0.3
   bounds: piecewise_quadratic
 
 free:
