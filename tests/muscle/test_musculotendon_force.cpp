@@ -64,7 +64,7 @@ TEST(MusculotendonForce, TorqueSignOfEveryMuscleAtEveryJoint) {
     SimTK::Vector_<SimTK::SpatialVec> bodyForces(rig.matter.getNumBodies(), SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
     SimTK::Vector_<SimTK::Vec3> particleForces;
     SimTK::Vector mobilityForces(rig.matter.getNumMobilities(), 0.0);
-    mtu->calcForceContribution(s, bodyForces, particleForces, mobilityForces);
+    mtu->getSet().calcForceContribution(s, bodyForces, particleForces, mobilityForces);  // a set of this MTU alone
     for (const auto& [joint, coord] : rig.coords) {
       // Generalized force on q, converted to torque on the inner angle φ = offset + sign·q.
       const double tauPhi = coord.sign() * mobilityForces[rig.matter.getMobilizedBody(coord.mobilizedBodyIndex()).getFirstUIndex(s)];

@@ -86,6 +86,8 @@ MusculoskeletalModel::MusculoskeletalModel(const ModelDescription& d, const Exci
 
   if (!d.legs.empty()) {
     metabolics_ = std::make_unique<MetabolicEnergyModel>(d.muscle_set.metabolics);
+    // One force element for all MTUs (MusculotendonForceSet.h); the handles are its MTUs by index.
+    muscleSet_ = std::make_unique<MusculotendonForceSet>(forces_, matter_, d.muscle_set.curves, *metabolics_, &relay_);
     int channel = 0;
     for (const LegDescription& leg : d.legs)
       for (const std::string& type : leg.muscles) {
@@ -97,8 +99,7 @@ MusculoskeletalModel::MusculoskeletalModel(const ModelDescription& d, const Exci
             throw InputError("MTU '" + p.name + "': joint '" + j.joint + "' is not mapped for leg '" + leg.suffix + "'");
           coords.push_back(lookup(coordinates_, it->second, "coordinate"));
         }
-        muscles_.push_back(
-            MusculotendonForce(forces_, matter_, p, d.muscle_set.curves, *metabolics_, coords, &relay_, channel++));
+        muscles_.push_back(MusculotendonForce(*muscleSet_, muscleSet_->add(p, coords, channel++)));
       }
   }
 

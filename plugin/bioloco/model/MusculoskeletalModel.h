@@ -1,7 +1,7 @@
 #pragma once
 /** @file
  * A Simbody MultibodySystem built from a ModelDescription: bodies and mobilizers, gravity, one
- * MusculotendonForce per MTU per leg, one SoftJointLimitForce per limit, one Simbody MobilityLinearSpring per
+ * MusculotendonForceSet holding every MTU of every leg (a MusculotendonForce handle each), one SoftJointLimitForce per limit, one Simbody MobilityLinearSpring per
  * joint spring and one GroundContactForce for all contact points. The model owns the System and all force
  * handles; it is neither copyable nor movable (force elements keep references to its subsystems), so create it
  * with std::make_unique when it must move.
@@ -114,6 +114,7 @@ class MusculoskeletalModel {
   std::unique_ptr<MetabolicEnergyModel> metabolics_;
   std::map<std::string, SimTK::MobilizedBody> bodies_;
   std::map<std::string, JointCoordinate> coordinates_;
+  std::unique_ptr<MusculotendonForceSet> muscleSet_;  // all MTUs as one force element (null without legs)
   std::vector<MusculotendonForce> muscles_;
   std::vector<SoftJointLimitForce> limits_;
   std::map<std::string, SimTK::Force::MobilityLinearSpring> springs_;  // by coordinate name

@@ -134,7 +134,7 @@ MusculotendonEquilibrium solveMusculotendonEquilibrium(const MusculotendonParame
 
 MusculotendonEquilibrium equilibrate(const MusculotendonForce& mtu, SimTK::State& s,
                                      const MusculotendonEquilibriumOptions& o) {
-  mtu.getForceSubsystem().getSystem().realize(s, SimTK::Stage::Velocity);
+  mtu.getSet().getForceSubsystem().getSystem().realize(s, SimTK::Stage::Velocity);
   const MusculotendonEquilibrium e =
       solveMusculotendonEquilibrium(mtu.getParameters(), mtu.getCurves(), mtu.getActivation(s), mtu.getMtuLength(s),
                                     mtu.getMtuVelocity(s), o);

@@ -1,6 +1,7 @@
 #pragma once
 /** @file
- * A Hill-type musculotendon unit (MTU) as a Simbody force element (paper §3.1; GH2010).
+ * A Hill-type musculotendon unit (MTU) of a Simbody System (paper §3.1; GH2010): a handle to one MTU of a
+ * MusculotendonForceSet, the force element that holds all MTUs of a model.
  *
  * The MTU spans one or more joint coordinates (GH2010 geometry, see JointAttachment) and applies
  * τ_φ = s·r(φ)·F_MTU to each as a mobility force. Its continuous states live in the Simbody State as three
@@ -12,70 +13,62 @@
  *
  * Excitation u comes from an ExcitationSource (valid at Stage::Velocity); without one u = u_min.
  */
-#include <memory>
 #include <vector>
 
 #include <Simbody.h>
 
-#include "bioloco/core/CustomForceHandle.h"
-
-#include "bioloco/muscle/MetabolicEnergyModel.h"
 #include "bioloco/core/JointCoordinate.h"
 #include "bioloco/muscle/ExcitationSource.h"
+#include "bioloco/muscle/MetabolicEnergyModel.h"
 #include "bioloco/muscle/Musculotendon.h"
+#include "bioloco/muscle/MusculotendonForceSet.h"
 
 namespace bioloco {
 
-/** Everything an MTU reports at one instant (stage: Dynamics, computed lazily from Velocity). */
-struct MusculotendonOutputs {
-  double excitation = 0;          ///< u after clamping
-  double activation = 0;          ///< a
-  MusculotendonKinematics kin;    ///< lengths, velocities, forces
-  double mtu_velocity_mps = 0;    ///< dl_MTU/dt from joint velocities
-  MetabolicRates metabolic;       ///< Ȧ, Ṁ, Ṡ, Ẇ, Ė (W)
-  std::vector<double> joint_torques_Nm;  ///< τ_φ per attachment, in the order of the parameters' joints
-  std::vector<double> moment_arms_m;     ///< r(φ) per attachment
-};
-
-class MusculotendonForce : public CustomForceHandle {
+class MusculotendonForce {
  public:
-  /** Creates the element in `forces`. `coordinates[i]` is the coordinate of `parameters.joints[i]`.
-   *  `excitation` (may be null) must outlive the System; `channel` selects this MTU's excitation.
-   *  If parameters.mass_kg ≤ 0 the mass is derived by MetabolicEnergyModel::muscleMass. */
+  /** Creates a set of this one MTU in `forces` (a test bench, a single muscle). `coordinates[i]` is the coordinate
+   *  of `parameters.joints[i]`. `excitation` (may be null) must outlive the System; `channel` selects this MTU's
+   *  excitation. If parameters.mass_kg ≤ 0 the mass is derived by MetabolicEnergyModel::muscleMass. */
   MusculotendonForce(SimTK::GeneralForceSubsystem& forces, const SimTK::SimbodyMatterSubsystem& matter,
                      const MusculotendonParameters& parameters, const MuscleCurveParameters& curves,
                      const MetabolicEnergyModel& metabolics, const std::vector<JointCoordinate>& coordinates,
                      const ExcitationSource* excitation, int channel);
+  /** MTU `index` of `set`. */
+  MusculotendonForce(const MusculotendonForceSet& set, int index) : set_(set), index_(index) {}
 
-  const MusculotendonParameters& getParameters() const;
-  const MuscleCurveParameters& getCurves() const;
+  const MusculotendonParameters& getParameters() const { return set_.getParameters(index_); }
+  const MuscleCurveParameters& getCurves() const { return set_.getCurves(); }
   /** Muscle mass used by the metabolic model (kg). */
-  double getMass() const;
+  double getMass() const { return set_.getMass(index_); }
 
   double getActivation(const SimTK::State& s) const;
-  void setActivation(SimTK::State& s, double a) const;
-  double getNormalizedFiberLength(const SimTK::State& s) const;
-  void setNormalizedFiberLength(SimTK::State& s, double l_tilde) const;
+  void setActivation(SimTK::State& s, double a) const { set_.setZ(s, index_, 0, a); }
+  double getNormalizedFiberLength(const SimTK::State& s) const { return set_.getZ(s, index_, 1); }
+  void setNormalizedFiberLength(SimTK::State& s, double l_tilde) const { set_.setZ(s, index_, 1, l_tilde); }
   /** Metabolic energy spent since the start (J), the integral of Ė. */
-  double getMetabolicEnergy(const SimTK::State& s) const;
-  void setMetabolicEnergy(SimTK::State& s, double joules) const;
+  double getMetabolicEnergy(const SimTK::State& s) const { return set_.getZ(s, index_, 2); }
+  void setMetabolicEnergy(SimTK::State& s, double joules) const { set_.setZ(s, index_, 2, joules); }
   /** Index in State::getZ() of this MTU's first Z state (a; l̃ and E follow); Stage ≥ Model. For naming state
    *  entries in messages (e.g. the first non-finite one). */
-  int getFirstZIndexInState(const SimTK::State& s) const;
+  int getFirstZIndexInState(const SimTK::State& s) const { return set_.getFirstZIndexInState(s, index_); }
 
   /** MTU length from the joint angles (m). Stage ≥ Position (needs only q). */
-  double getMtuLength(const SimTK::State& s) const;
+  double getMtuLength(const SimTK::State& s) const { return set_.getMtuLength(s, index_); }
   /** dl_MTU/dt (m/s) from joint velocities. */
-  double getMtuVelocity(const SimTK::State& s) const;
+  double getMtuVelocity(const SimTK::State& s) const { return set_.getMtuVelocity(s, index_); }
   /** All outputs; requires Stage::Velocity. Cached until q, u or z change. */
-  const MusculotendonOutputs& getOutputs(const SimTK::State& s) const;
+  const MusculotendonOutputs& getOutputs(const SimTK::State& s) const { return set_.getOutputs(s, index_); }
   /** Convenience: F_MTU (N). */
   double getTendonForce(const SimTK::State& s) const { return getOutputs(s).kin.tendon_force_N; }
 
-  class Impl;
+  /** The force element that holds this MTU, and its index there. */
+  const MusculotendonForceSet& getSet() const { return set_; }
+  int getIndexInSet() const { return index_; }
 
  private:
-  const Impl& impl() const;
+  MusculotendonForceSet set_;
+  int index_ = 0;
 };
 
 }  // namespace bioloco
