@@ -1,6 +1,9 @@
 # Running at 3.0 m/s, stage 2 of 2 (paper Table 1 "run", section 6): the paper's 10 s evaluations, from stage 1's
 # controller (run_3.0_stage1.yaml: 3 s evaluations from vfwalk_1.75 with the paper's running initialization; why
-# two stages: run_3.0_stage1.yaml's header). Every parameter of nwalk's scenario is free.
+# two stages: run_3.0_stage1.yaml's header). Every parameter of nwalk's scenario is free. First run (seed 31, 200
+# generations, 3200 evaluations, 1324 s wall, optimized Simbody): best cost 3026.9, a 1.75 m/s walk that falls at
+# 8.3 s: the 10 s trap again (stage 1's 2.19 m/s bounding run falls at 2.9 s). Not a runner; next: lengthen the
+# evaluations in smaller steps (3 -> 5 -> 7 -> 10 s).
 # Run: bioloco optimize models/scenarios/run_3.0.yaml --out results/opt_run_3.0 --threads 2
 format: bioloco-scenario/1
 name: run_3.0
