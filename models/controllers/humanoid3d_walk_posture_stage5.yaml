@@ -33,6 +33,3 @@ components:
     arms:
       - {shoulder_flexion: arm_flex_r, shoulder_rotation: arm_rot_r, elbow: elbow_flex_r, hip: hip_r, other_hip: hip_l}
       - {shoulder_flexion: arm_flex_l, shoulder_rotation: arm_rot_l, elbow: elbow_flex_l, hip: hip_l, other_hip: hip_r}
-initial_state:
-  pelvis_vx_mps: 1.0382468724842069
-  joints_deg: {ankle_l: 82.77921786118814, ankle_r: 91.8384543375502, hip_l: 179.19606281036658, hip_r: 133.0185829777619, knee_l: 172.59363797434096, knee_r: 171.15393252868847}
