@@ -4,6 +4,10 @@
 # 3.34 s under this push entry (bioloco simulate models/gh2010_walker.yaml --controller C.yaml --duration 20, with
 # C.yaml a bioloco-composition/1 file listing {type: reflex, file: walk_1.25_default.yaml}, this push entry with
 # last_s: 19, and walk_1.25_default.yaml's initial_state).
+# First run (104 generations, 1664 evaluations, 3047 s, stopped; best cost 3.657 from generation 69): it walks its
+# 12 s at 1.248 m/s under this schedule, but unpushed it falls at 9.3 s at 0.64 m/s, and 1 of 20 random-push trials
+# (tools/push_trials.py, 100 N, 0.4 s) survive 20 s (nwalk: 0 of 20). It learned this one schedule, pushes included,
+# not robustness: not shipped. Next: several schedules per sample (their mean cost), as the paper's random pushes.
 # Run: bioloco optimize models/scenarios/nwalk_push_1.25.yaml --out results/opt_nwalk_push_1.25 --threads 2
 # Objective: docs/optimizer.md.
 format: bioloco-scenario/1
