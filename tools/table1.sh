@@ -80,6 +80,7 @@ experiments=(
   "HAM weak|models/gh2010_walker_weak_ham.yaml|models/controllers/weak_ham_1.25.yaml|knee hyperextension: minimum knee flexion 2 deg vs 9 deg in nwalk"
   "GAS+SOL weak|models/gh2010_walker_weak_gas_sol.yaml|models/controllers/weak_gas_sol_1.25.yaml|mild crouch (more stance knee flexion)"
   "VAS weak (30 %, continuation stage)|@VAS:0.3|models/controllers/weak_vas_0.3_1.25.yaml|(intermediate)"
+  "VAS weak (25 %, continuation stage)|@VAS:0.25|models/controllers/weak_vas_0.25_1.25.yaml|(intermediate)"
   "VAS weak|models/gh2010_walker_weak_vas.yaml|models/controllers/weak_vas_1.25.yaml|quadriceps avoidance (less stance knee extension moment)"
   "ablation: no activation dynamics, no delays|models/gh2010_walker_no_activation_dynamics.yaml|models/controllers/ablation_1.25.yaml|ankle torque builds too fast, short steps"
 )

@@ -1,6 +1,7 @@
 # VAS weak (Wang et al. 2012 §6), continuation: 1.25 m/s on the walker with VAS F0 x 0.25 (scenario `strength:`),
 # from the 30 % controller (weak_vas_0.3_1.25.yaml): the smaller step the 30 % -> 20 % search (40 generations, no
-# walker: weak_vas_0.2_1.25.yaml) called for.
+# walker: weak_vas_0.2_1.25.yaml) called for. Result (80 generations, 1280 evaluations, 1312 s): a walker,
+# models/controllers/weak_vas_0.25_1.25.yaml (cost 3.123, 1.254 m/s; walks 20 s under all three fixed steps).
 # Run: bioloco optimize models/scenarios/weak_vas_0.25_1.25.yaml --out results/opt_weak_vas_0.25_1.25 --threads 2
 format: bioloco-scenario/1
 name: weak_vas_0.25_1.25
