@@ -231,6 +231,17 @@ TEST(WalkerRegression, Humanoid3dStage4WalksTenSeconds) {
   EXPECT_LT(s.lateral_drift_max_m, 1.5);  // 3D: it drifts sideways, 0.93 m in these 10 s (docs/walker3d.md)
 }
 
+// Regression: stage 6 (docs/walker3d.md), the first 3D controller that walks the whole 20 s with bioloco simulate's
+// default integrator (32 steps at 0.81 m/s; it falls at 15.7 s at 1/2400 s).
+TEST(WalkerRegression, Humanoid3dStage6WalksTwentySeconds) {
+  SimulationOptions o;
+  o.duration_s = 20.0;
+  o.record_interval_s = 0;
+  const SimulationSummary s =
+      expectWalks("models/humanoid3d.yaml", "models/controllers/humanoid3d_walk_1.25_stage6.yaml", o, 30);
+  EXPECT_NEAR(s.mean_speed_mps, 0.8126, 0.005);
+}
+
 TEST(WalkerRegression, ShippedControllerWalksFiveSeconds) {
   // The README's main job: the default walker and controller with the default integrator (fixed 1/1200 s).
   expectWalksFiveSeconds("models/gh2010_walker.yaml", "models/controllers/walk_1.25_default.yaml", {});
