@@ -1,6 +1,6 @@
 # The legs' reflex controller of the 3D humanoid's 1.25 m/s walk, stage 6 (models/scenarios/humanoid3d_walk_1.25_stage6.yaml:
-# robust_cost mean over three fixed steps, 20 s evaluations; stopped after 36 generations, best from generation 28,
-# 576 evaluations, 1238 s wall on a shared machine with the optimized Simbody build; cost 798.97). Used by
+# robust_cost mean over three fixed steps, 20 s evaluations; stopped after 74 generations, best from generation 73,
+# 1184 evaluations, 2150 s wall on a shared machine with the optimized Simbody build; cost 411.07, fall 0). Used by
 # humanoid3d_walk_1.25_stage6.yaml, which adds the §4.4 servos at their optimized values. Provenance below.
 format: bioloco-controller/1
 name: "walk_1.25_default_optimized_optimized_optimized_optimized_optimized_optimized"
@@ -12,23 +12,23 @@ provenance:
   initial_controller: "models/controllers/humanoid3d_walk_1.25_stage5_reflex.yaml"
   seed: 6
   population_size: 16
-  generation_found: 28
-  generations_done: 36
-  evaluations: 576
-  wall_time_s: 1237.525
-  cost: 798.967041648874
+  generation_found: 73
+  generations_done: 74
+  evaluations: 1184
+  wall_time_s: 2150.144
+  cost: 411.06715910310885
   terms:
-    speed: 293.25089341913844
-    fall: 289.3333333333333
-    effort: 3.32040834702897
+    speed: 237.32944322920693
+    fall: 0
+    effort: 3.2840856632531987
     cot: 0
-    upright: 0.9238735214159547
-    head: 2.647600831630108
-    heading: 90.97710741649622
-    lateral: 118.51382477983111
-  status: "fell"
-  mean_speed_mps: 0.8734266226688029
-  simulated_time_s: 18.55333333333333
+    upright: 1.064902322820615
+    head: 2.680068355983568
+    heading: 83.49887772607683
+    lateral: 83.20978180576772
+  status: "ok"
+  mean_speed_mps: 0.9581004963982371
+  simulated_time_s: 20
   duration_s: 20
   integrator: "fixed_see"
   accuracy: 0.001
@@ -38,82 +38,82 @@ provenance:
     fixed_see: "fixed_step_s 0.000416666666666667"
     robust_cost: "mean"
   free:
-    stance.p.SOL: 0.04350686160135128
-    stance.p.TA: 0.00988681494603221
-    stance.p.GAS: 0.012424154866898227
-    stance.p.VAS: 0.12888465040512329
-    stance.p.HAM: 0.10439278641735093
-    stance.p.GLU: 0.07737322596170904
-    stance.p.HFL: 0.17445592664217333
-    stance.G_SOL: 0.7555559057623806
-    stance.G_TA: 1.3836446520119297
-    stance.H_TA: 0.6414562160402519
-    stance.G_SOL_TA: 0.41570658244509573
-    stance.G_GAS: 1.2406552032589482
-    stance.G_VAS: 1.8688947800427331
-    stance.k_theta: 2.241598390784463
-    stance.theta_k_off_deg: 2.5134505038285297
-    stance.trunk_pd.HAM.K_per_rad: 2.6002628069085225
-    stance.trunk_pd.HAM.D_s_per_rad: 0.18984200553454486
-    stance.trunk_pd.GLU.K_per_rad: 1.342124939008565
-    stance.trunk_pd.GLU.D_s_per_rad: 0.24582440222105836
-    stance.trunk_pd.HFL.K_per_rad: 1.080804675655553
-    stance.trunk_pd.HFL.D_s_per_rad: 0.27016208111370593
-    stance.trunk_pd.HFL.target_deg: 3.4863258710407656
-    stance.s.GLU: 0.17968450164770453
-    stance.s.HFL: 0.3868373938007177
-    stance.d_SI: 9.331340034388468
-    swing.q.TA: 0.01991374170316892
-    swing.q.HFL: 0.06264819386508384
-    swing.q.HAM: 0.026076790084988016
-    swing.G_TA: 1.7318585379451026
-    swing.H_TA: 0.4471913001039989
-    swing.G_HAM: 0.38963506807734366
-    swing.G_GLU: 0.29467196911056154
-    swing.G_HFL: 0.28602226963315786
-    swing.H_HFL: 0.34430676996701
-    swing.G_HAM_HFL: 4.9076231455019546
-    swing.H_HAM: 1.0199191766860114
-    swing.k_Theta: 1.7924760840580103
-    swing.sp_pd.VAS.K_per_rad: 0.19086306009395135
-    swing.sp_pd.VAS.D_s_per_rad: 0.038214318446600476
-    swing.sp_pd.VAS.target_deg: 13.812268105463795
-    swing.sp_pd.GLU.K_per_rad: 1.1605634960515026
-    swing.sp_pd.GLU.D_s_per_rad: 0.18993867339965922
-    swing.sp_pd.HFL.K_per_rad: 0.7954993912677903
-    swing.sp_pd.HFL.D_s_per_rad: 0.23933193662258775
-    swing.theta_h0_deg: 35.475355928765715
-    swing.d_SP: -0.15960245772813408
-    stance.p.RF: 0.018888354833692934
-    stance.s.VAS: 0.2798937328634495
-    stance.s.RF: 1.6320054421524802e-06
-    swing.q.SOL: 0.031559212055073886
-    swing.q.GAS: 0.006779209134789314
-    swing.q.VAS: 0.03113577455090965
-    swing.q.RF: 0.045439206753648514
-    swing.q.GLU: 0.005790312156945953
-    balance.c_d_rad_per_m: 0.20953166979045293
-    balance.c_v_rad_s_per_m: -0.06823601793919984
-    initial_state.pelvis_vx_mps: 1.0437412393179972
-    initial_state.joints_deg.hip_l: 178.50442854554814
-    initial_state.joints_deg.knee_l: 173.45222026755457
-    initial_state.joints_deg.ankle_l: 81.82639047543046
-    initial_state.joints_deg.hip_r: 132.75081406686675
-    initial_state.joints_deg.knee_r: 171.30365665027352
-    initial_state.joints_deg.ankle_r: 91.96229742697724
-    components.out_of_plane.servos.hip_adduction_r.swing_balance.c_d_rad_per_m: 0.25188216847687
-    components.out_of_plane.servos.hip_adduction_r.swing_balance.c_v_rad_s_per_m: 0.23625715019794852
-    components.out_of_plane.servos.hip_adduction_r.kp_Nm_per_rad: 696.4987997223096
-    components.out_of_plane.servos.hip_adduction_r.stance.kp_Nm_per_rad: 837.0990780921763
-    components.out_of_plane.servos.hip_rotation_r.kp_Nm_per_rad: 414.8179586697005
-    components.out_of_plane.servos.hip_rotation_r.stance.kp_Nm_per_rad: 346.4887910036895
-    components.out_of_plane.servos.subtalar_r.stance.kp_Nm_per_rad: 125.35583937490492
-    components.out_of_plane.servos.subtalar_r.kp_Nm_per_rad: 48.72084356257063
-    components.out_of_plane.servos.lumbar_extension.kp_Nm_per_rad: 1272.7321200404356
-    components.out_of_plane.servos.lumbar_bending.kp_Nm_per_rad: 742.1787569324594
-    components.out_of_plane.servos.lumbar_rotation.kp_Nm_per_rad: 244.474613945341
-    components.arms.alpha_arm: -0.3205981889516483
-    components.arms.theta_de_deg: 1.5152956584365844
+    stance.p.SOL: 0.042111013503269054
+    stance.p.TA: 0.010298630059305387
+    stance.p.GAS: 0.011501007390897907
+    stance.p.VAS: 0.11040860908365085
+    stance.p.HAM: 0.10322690879004613
+    stance.p.GLU: 0.07723710687538272
+    stance.p.HFL: 0.16527286249255826
+    stance.G_SOL: 0.7961453912498204
+    stance.G_TA: 1.3941895199785508
+    stance.H_TA: 0.6381726784930792
+    stance.G_SOL_TA: 0.4121020629761139
+    stance.G_GAS: 1.1989243533916945
+    stance.G_VAS: 1.8969941032901592
+    stance.k_theta: 2.258999583067316
+    stance.theta_k_off_deg: 2.4010760180860546
+    stance.trunk_pd.HAM.K_per_rad: 2.573721090185263
+    stance.trunk_pd.HAM.D_s_per_rad: 0.18973214372022665
+    stance.trunk_pd.GLU.K_per_rad: 1.2362009898784831
+    stance.trunk_pd.GLU.D_s_per_rad: 0.25294708185795356
+    stance.trunk_pd.HFL.K_per_rad: 1.0036762383543485
+    stance.trunk_pd.HFL.D_s_per_rad: 0.257052949118531
+    stance.trunk_pd.HFL.target_deg: 3.4090165546219406
+    stance.s.GLU: 0.20192881252969305
+    stance.s.HFL: 0.3711909165813655
+    stance.d_SI: 9.290796868496184
+    swing.q.TA: 0.021424205132426533
+    swing.q.HFL: 0.06034912140851978
+    swing.q.HAM: 0.03018079608912059
+    swing.G_TA: 1.7139221454792188
+    swing.H_TA: 0.45679499547512115
+    swing.G_HAM: 0.37815181877687665
+    swing.G_GLU: 0.3031790537969724
+    swing.G_HFL: 0.2922914232351151
+    swing.H_HFL: 0.3002481022380737
+    swing.G_HAM_HFL: 4.964264635849124
+    swing.H_HAM: 1.0482008713248063
+    swing.k_Theta: 1.834517449232287
+    swing.sp_pd.VAS.K_per_rad: 0.16848574810171893
+    swing.sp_pd.VAS.D_s_per_rad: 0.044067714894455705
+    swing.sp_pd.VAS.target_deg: 13.832368250010594
+    swing.sp_pd.GLU.K_per_rad: 1.1402494813343114
+    swing.sp_pd.GLU.D_s_per_rad: 0.18694183870600004
+    swing.sp_pd.HFL.K_per_rad: 0.771171224354784
+    swing.sp_pd.HFL.D_s_per_rad: 0.25054277872641334
+    swing.theta_h0_deg: 35.49168778154834
+    swing.d_SP: -0.1770578311009489
+    stance.p.RF: 0.017528292071105907
+    stance.s.VAS: 0.280495614906034
+    stance.s.RF: 0.001723948682385634
+    swing.q.SOL: 0.037172068481234916
+    swing.q.GAS: 0.0113836567209221
+    swing.q.VAS: 0.037137794694556144
+    swing.q.RF: 0.040123320829221404
+    swing.q.GLU: 0.0035234524989596304
+    balance.c_d_rad_per_m: 0.21295146910736207
+    balance.c_v_rad_s_per_m: -0.07980600254766858
+    initial_state.pelvis_vx_mps: 1.011828883793843
+    initial_state.joints_deg.hip_l: 178.51337398441865
+    initial_state.joints_deg.knee_l: 174.3095748614874
+    initial_state.joints_deg.ankle_l: 82.23273900773144
+    initial_state.joints_deg.hip_r: 133.1333633811034
+    initial_state.joints_deg.knee_r: 169.85912654204068
+    initial_state.joints_deg.ankle_r: 91.91382284008078
+    components.out_of_plane.servos.hip_adduction_r.swing_balance.c_d_rad_per_m: 0.22656974014696135
+    components.out_of_plane.servos.hip_adduction_r.swing_balance.c_v_rad_s_per_m: 0.24543781350512714
+    components.out_of_plane.servos.hip_adduction_r.kp_Nm_per_rad: 691.7285477874898
+    components.out_of_plane.servos.hip_adduction_r.stance.kp_Nm_per_rad: 799.0356519278155
+    components.out_of_plane.servos.hip_rotation_r.kp_Nm_per_rad: 424.59388035633475
+    components.out_of_plane.servos.hip_rotation_r.stance.kp_Nm_per_rad: 343.3908541242184
+    components.out_of_plane.servos.subtalar_r.stance.kp_Nm_per_rad: 130.62935048773218
+    components.out_of_plane.servos.subtalar_r.kp_Nm_per_rad: 54.48569091983062
+    components.out_of_plane.servos.lumbar_extension.kp_Nm_per_rad: 1302.0093715690598
+    components.out_of_plane.servos.lumbar_bending.kp_Nm_per_rad: 708.6057581976825
+    components.out_of_plane.servos.lumbar_rotation.kp_Nm_per_rad: 224.23794869819565
+    components.arms.alpha_arm: -0.33897691072860614
+    components.arms.theta_de_deg: 0.9344946701983962
 
 sample_rate_Hz: 2400
 delays_s:
@@ -123,48 +123,48 @@ delays_s:
   contact: 0.01
 
 stance:
-  p: {SOL: 0.04350686160135128, TA: 0.00988681494603221, GAS: 0.012424154866898227, VAS: 0.12888465040512329, HAM: 0.10439278641735093, RF: 0.018888354833692934, GLU: 0.07737322596170904, HFL: 0.17445592664217333}
-  G_SOL: 0.7555559057623806
-  G_TA: 1.3836446520119297
-  H_TA: 0.6414562160402519
-  G_SOL_TA: 0.41570658244509573
-  G_GAS: 1.2406552032589482
-  G_VAS: 1.8688947800427331
-  k_theta: 2.241598390784463
-  theta_k_off_deg: 2.5134505038285297
+  p: {SOL: 0.042111013503269054, TA: 0.010298630059305387, GAS: 0.011501007390897907, VAS: 0.11040860908365085, HAM: 0.10322690879004613, RF: 0.017528292071105907, GLU: 0.07723710687538272, HFL: 0.16527286249255826}
+  G_SOL: 0.7961453912498204
+  G_TA: 1.3941895199785508
+  H_TA: 0.6381726784930792
+  G_SOL_TA: 0.4121020629761139
+  G_GAS: 1.1989243533916945
+  G_VAS: 1.8969941032901592
+  k_theta: 2.258999583067316
+  theta_k_off_deg: 2.4010760180860546
   trunk_pd:
-    HAM: {K_per_rad: 2.6002628069085225, D_s_per_rad: 0.18984200553454486, target_deg: 6}
-    GLU: {K_per_rad: 1.342124939008565, D_s_per_rad: 0.24582440222105836, target_deg: 6}
-    HFL: {K_per_rad: 1.080804675655553, D_s_per_rad: 0.27016208111370593, target_deg: 3.4863258710407656}
-  s: {VAS: 0.2798937328634495, RF: 1.6320054421524802e-06, GLU: 0.17968450164770453, HFL: 0.3868373938007177}
-  d_SI: 9.331340034388468
+    HAM: {K_per_rad: 2.573721090185263, D_s_per_rad: 0.18973214372022665, target_deg: 6}
+    GLU: {K_per_rad: 1.2362009898784831, D_s_per_rad: 0.25294708185795356, target_deg: 6}
+    HFL: {K_per_rad: 1.0036762383543485, D_s_per_rad: 0.257052949118531, target_deg: 3.4090165546219406}
+  s: {VAS: 0.280495614906034, RF: 0.001723948682385634, GLU: 0.20192881252969305, HFL: 0.3711909165813655}
+  d_SI: 9.290796868496184
 
 swing:
-  q: {SOL: 0.031559212055073886, TA: 0.01991374170316892, GAS: 0.006779209134789314, VAS: 0.03113577455090965, HAM: 0.026076790084988016, RF: 0.045439206753648514, GLU: 0.005790312156945953, HFL: 0.06264819386508384}
-  G_TA: 1.7318585379451026
-  H_TA: 0.4471913001039989
-  G_HAM: 0.38963506807734366
-  G_GLU: 0.29467196911056154
-  G_HFL: 0.28602226963315786
-  H_HFL: 0.34430676996701
-  G_HAM_HFL: 4.9076231455019546
-  H_HAM: 1.0199191766860114
-  k_Theta: 1.7924760840580103
+  q: {SOL: 0.037172068481234916, TA: 0.021424205132426533, GAS: 0.0113836567209221, VAS: 0.037137794694556144, HAM: 0.03018079608912059, RF: 0.040123320829221404, GLU: 0.0035234524989596304, HFL: 0.06034912140851978}
+  G_TA: 1.7139221454792188
+  H_TA: 0.45679499547512115
+  G_HAM: 0.37815181877687665
+  G_GLU: 0.3031790537969724
+  G_HFL: 0.2922914232351151
+  H_HFL: 0.3002481022380737
+  G_HAM_HFL: 4.964264635849124
+  H_HAM: 1.0482008713248063
+  k_Theta: 1.834517449232287
   sp_pd:
-    VAS: {K_per_rad: 0.19086306009395135, D_s_per_rad: 0.038214318446600476, target_deg: 13.812268105463795}
-    GLU: {K_per_rad: 1.1605634960515026, D_s_per_rad: 0.18993867339965922}
-    HFL: {K_per_rad: 0.7954993912677903, D_s_per_rad: 0.23933193662258775}
-  theta_h0_deg: 35.475355928765715
-  d_SP: -0.15960245772813408
+    VAS: {K_per_rad: 0.16848574810171893, D_s_per_rad: 0.044067714894455705, target_deg: 13.832368250010594}
+    GLU: {K_per_rad: 1.1402494813343114, D_s_per_rad: 0.18694183870600004}
+    HFL: {K_per_rad: 0.771171224354784, D_s_per_rad: 0.25054277872641334}
+  theta_h0_deg: 35.49168778154834
+  d_SP: -0.1770578311009489
 
 balance:
-  c_d_rad_per_m: 0.20953166979045293
-  c_v_rad_s_per_m: -0.06823601793919984
+  c_d_rad_per_m: 0.21295146910736207
+  c_v_rad_s_per_m: -0.07980600254766858
   hip_target_frame: local
 
 options:
   sp_replaces: true
 
 initial_state:
-  pelvis_vx_mps: 1.0437412393179972
-  joints_deg: {ankle_l: 81.82639047543046, ankle_r: 91.96229742697724, hip_l: 178.50442854554814, hip_r: 132.75081406686675, knee_l: 173.45222026755457, knee_r: 171.30365665027352}
+  pelvis_vx_mps: 1.011828883793843
+  joints_deg: {ankle_l: 82.23273900773144, ankle_r: 91.91382284008078, hip_l: 178.51337398441865, hip_r: 133.1333633811034, knee_l: 174.3095748614874, knee_r: 169.85912654204068}

@@ -231,15 +231,22 @@ TEST(WalkerRegression, Humanoid3dStage4WalksTenSeconds) {
   EXPECT_LT(s.lateral_drift_max_m, 1.5);  // 3D: it drifts sideways, 0.93 m in these 10 s (docs/walker3d.md)
 }
 
-// Regression: stage 6 (docs/walker3d.md), the first 3D controller that walks the whole 20 s with bioloco simulate's
-// default integrator (32 steps at 0.81 m/s; it falls at 15.7 s at 1/2400 s).
+// Regression: stage 6 (docs/walker3d.md), the first 3D controller that walks the whole 20 s, with bioloco simulate's
+// default integrator (31 steps at 0.836 m/s) and at the paper's 1/2400 s as the scenario writes it (38 steps at
+// 1.217 m/s).
 TEST(WalkerRegression, Humanoid3dStage6WalksTwentySeconds) {
   SimulationOptions o;
   o.duration_s = 20.0;
   o.record_interval_s = 0;
   const SimulationSummary s =
-      expectWalks("models/humanoid3d.yaml", "models/controllers/humanoid3d_walk_1.25_stage6.yaml", o, 30);
-  EXPECT_NEAR(s.mean_speed_mps, 0.8126, 0.005);
+      expectWalks("models/humanoid3d.yaml", "models/controllers/humanoid3d_walk_1.25_stage6.yaml", o, 28);
+  EXPECT_NEAR(s.mean_speed_mps, 0.836, 0.005);
+  // The scenario's literal; 1.0 / 2400, one unit in the last place away, falls at 16.1 s (the walker is still
+  // chaotic in its step, docs/walker3d.md).
+  o.fixed_step_s = 0.000416666666666667;
+  const SimulationSummary fine =
+      expectWalks("models/humanoid3d.yaml", "models/controllers/humanoid3d_walk_1.25_stage6.yaml", o, 34);
+  EXPECT_NEAR(fine.mean_speed_mps, 1.217, 0.005);
 }
 
 TEST(WalkerRegression, ShippedControllerWalksFiveSeconds) {
