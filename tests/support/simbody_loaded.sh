@@ -4,7 +4,8 @@
 # Usage: simbody_loaded.sh EXECUTABLE [FAST_SIMBODY_PREFIX]   (no prefix: Debian's library expected)
 set -euo pipefail
 exe=$1; prefix=${2:-}
-lib=$(ldd "$exe" | awk '$1 ~ /^libSimTKsimbody/ {print $3; exit}')
+libs=$(ldd "$exe")  # whole, then parsed: an early exit of the reader would SIGPIPE ldd under pipefail
+lib=$(awk '$1 ~ /^libSimTKsimbody/ && !found {print $3; found = 1}' <<< "$libs")
 [ -n "$lib" ] || { echo "FAIL: $exe does not load libSimTKsimbody"; ldd "$exe"; exit 1; }
 lib=$(readlink -f "$lib")
 if [ -n "$prefix" ]; then
