@@ -50,6 +50,14 @@ using Space = ReflexControllerParameterSpace;
 
 std::string src(const std::string& rel) { return std::string(BIOLOCO_SOURCE_DIR) + "/" + rel; }
 
+/** A scenario (relative to models/scenarios) of the default walker from walk_1.25_default with stance.G_SOL free
+ *  (step 0.1), in 8 lines; `simulation`, `objective` and `cmaes` are those keys' flow maps. Further keys may follow. */
+std::string gSolScenario(const std::string& simulation, const std::string& objective, const std::string& cmaes) {
+  return "format: bioloco-scenario/1\nmodel: ../gh2010_walker.yaml\ncontroller: ../controllers/walk_1.25_default.yaml\n"
+         "simulation: " + simulation + "\nobjective: " + objective + "\ncmaes: " + cmaes +
+         "\nfree:\n  - {name: stance.G_SOL, step: 0.1}\n";
+}
+
 std::string tmpDir(const std::string& name) {
   const fs::path p = fs::temp_directory_path() / ("bioloco_opt_test_" + std::to_string(::getpid())) / name;
   fs::remove_all(p);
@@ -519,9 +527,7 @@ TEST(ControllerOptimizer, RobustToTakesTheWorstIntegratorSetting) {
 TEST(ControllerOptimizer, InitialSetsStartingValuesOfFreeParameters) {
   const std::string base = src("models/scenarios");
   const std::string head =
-      "format: bioloco-scenario/1\nmodel: ../gh2010_walker.yaml\ncontroller: ../controllers/walk_1.25_default.yaml\n"
-      "simulation: {duration_s: 0.5}\nobjective: {target_speed_mps: 3}\ncmaes: {population_size: 4, max_generations: 1}\n"
-      "free:\n  - {name: stance.G_SOL, step: 0.1}\n";
+      gSolScenario("{duration_s: 0.5}", "{target_speed_mps: 3}", "{population_size: 4, max_generations: 1}");
   const OptimizationScenario s =
       parseOptimizationScenario(head + "initial: {stance.G_SOL: 2.5, initial_state.pelvis_vx_mps: 3.05}\n", "i.yaml", base);
   ASSERT_EQ(s.free.size(), 1u);
@@ -574,9 +580,8 @@ namespace bioloco {
 namespace {
 
 std::string pushScenario(const std::string& components) {
-  return "format: bioloco-scenario/1\nmodel: ../gh2010_walker.yaml\ncontroller: ../controllers/walk_1.25_default.yaml\n"
-         "simulation: {duration_s: 1.5}\nobjective: {target_speed_mps: 1.25, failure_cost: 1.0e+6}\n"
-         "cmaes: {population_size: 2, max_generations: 1}\nfree:\n  - {name: stance.G_SOL, step: 0.1}\n" + components;
+  return gSolScenario("{duration_s: 1.5}", "{target_speed_mps: 1.25, failure_cost: 1.0e+6}",
+                      "{population_size: 2, max_generations: 1}") + components;
 }
 
 TEST(ControllerOptimizer, ScenarioComponentsActOnEverySample) {
@@ -701,10 +706,8 @@ namespace {
 // A scenario may scale MTU strengths on its model (a continuation towards a weakness experiment).
 TEST(ControllerOptimizer, ScenarioStrengthScalesTheModelsMuscles) {
   const std::string base = src("models/scenarios");
-  const std::string head =
-      "format: bioloco-scenario/1\nmodel: ../gh2010_walker.yaml\ncontroller: ../controllers/walk_1.25_default.yaml\n"
-      "simulation: {duration_s: 2}\nobjective: {target_speed_mps: 1.25, failure_cost: 1.0e+6}\n"
-      "cmaes: {population_size: 2, max_generations: 1}\nfree:\n  - {name: stance.G_SOL, step: 0.1}\n";
+  const std::string head = gSolScenario("{duration_s: 2}", "{target_speed_mps: 1.25, failure_cost: 1.0e+6}",
+                                        "{population_size: 2, max_generations: 1}");
   const OptimizationScenario plain = parseOptimizationScenario(head, "plain.yaml", base);
   const OptimizationScenario weak = parseOptimizationScenario(head + "strength: {HAM: 0.05, GLU: 0.05}\n", "weak.yaml", base);
   EXPECT_TRUE(plain.strength_yaml.empty());
