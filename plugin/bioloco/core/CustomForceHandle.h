@@ -20,9 +20,15 @@ class CustomForceHandle : public SimTK::Force::Custom {
   const ImplT& implementationAs() const {
     return static_cast<const ImplT&>(*implementation_);
   }
+  /** The same, writable: for handles that build their element before the topology is realized (e.g. adding MTUs
+   *  to a MusculotendonForceSet). */
+  template <class ImplT>
+  ImplT& updImplementationAs() {
+    return static_cast<ImplT&>(*implementation_);
+  }
 
  private:
-  const SimTK::Force::Custom::Implementation* implementation_;
+  SimTK::Force::Custom::Implementation* implementation_;
 };
 
 /** A CustomForceHandle for an implementation that needs no handle methods of its own (the component that adds it

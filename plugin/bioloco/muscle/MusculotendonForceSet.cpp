@@ -150,14 +150,13 @@ MusculotendonForceSet::MusculotendonForceSet(SimTK::GeneralForceSubsystem& force
                                              const MuscleCurveParameters& curves,
                                              const MetabolicEnergyModel& metabolics,
                                              const ExcitationSource* excitation)
-    : MusculotendonForceSet(forces, new Impl(forces, matter, curves, metabolics, excitation)) {}
+    : CustomForceHandle(forces, new Impl(forces, matter, curves, metabolics, excitation)) {}
 
-MusculotendonForceSet::MusculotendonForceSet(SimTK::GeneralForceSubsystem& forces, Impl* impl)
-    : CustomForceHandle(forces, impl), impl_(impl) {}
+const MusculotendonForceSet::Impl& MusculotendonForceSet::impl() const { return implementationAs<Impl>(); }
 
 int MusculotendonForceSet::add(const MusculotendonParameters& parameters,
                                const std::vector<JointCoordinate>& coordinates, int channel) {
-  return impl_->add(parameters, coordinates, channel);
+  return updImplementationAs<Impl>().add(parameters, coordinates, channel);
 }
 int MusculotendonForceSet::size() const { return static_cast<int>(impl().units_.size()); }
 const MusculotendonParameters& MusculotendonForceSet::getParameters(int i) const { return impl().units_[i].p; }

@@ -64,9 +64,7 @@ class MusculotendonForceSet : public CustomForceHandle {
   class Impl;
 
  private:
-  MusculotendonForceSet(SimTK::GeneralForceSubsystem& forces, Impl* impl);
-  const Impl& impl() const { return *impl_; }
-  Impl* impl_;  // owned by the force subsystem (Force::Custom adopts it)
+  const Impl& impl() const;
 };
 
 }  // namespace bioloco
